@@ -46,6 +46,7 @@ class AicSystem {
   /// Number of unknowns of each factored system (one entry, or symmetric then antisymmetric).
   std::vector<std::size_t> system_sizes() const;
   const parallel::BlacsGrid& grid() const { return *grid_; }
+  const parallel::Communicator& communicator() const { return *comm_; }
 
   /// Wall-clock seconds (slowest rank) spent assembling and factoring, summed over the
   /// systems; for benchmarks and sweep reports.

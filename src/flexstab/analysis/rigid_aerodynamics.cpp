@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "flexstab/aero/induced_velocity.hpp"
 #include "flexstab/core/error.hpp"
 
 namespace flexstab::analysis {
@@ -20,14 +21,14 @@ CoefficientModel::CoefficientModel(const geometry::PanelSet& ps, const aero::Ref
     : ps_(ps), ref_(ref), mach_(mach), cdp_(cdp) {}
 
 CoefficientModel::CoefficientModel(const geometry::PanelSet& ps, const aero::Reference& ref, double mach,
-                                   double cdp, Eigen::MatrixXd unit_dcp)
+                                   double cdp, UnitSolutions unit)
     : CoefficientModel(ps, ref, mach, cdp) {
-  set_unit_dcp(std::move(unit_dcp));
+  set_unit_solutions(std::move(unit));
 }
 
 RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::Reference& ref,
                                      double mach, double cdp, const aero::AicOptions& opt,
-                                     const aero::AeroCorrections& corrections)
+                                     const aero::AeroCorrections& corrections, aero::ForceModel forces)
     : CoefficientModel(ps, ref, mach, cdp), aic_(ps, mach, opt), solver_(aic_, ps, corrections) {
   Eigen::MatrixXd u = solver_.solve(aero::unit_right_hand_sides(ps, ref).columns);
   if (corrections.pressure_increment.size()) {
@@ -37,7 +38,21 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
     // With the wind's x component, cos(alpha) cos(beta), as camber acts.
     u.col(aero::UnitRhs::wind) += corrections.pressure_increment;
   }
-  set_unit_dcp(std::move(u));
+  UnitSolutions unit;
+  unit.forces = forces;
+  if (forces == aero::ForceModel::vortex) {
+    elements_ = std::make_shared<const aero::VortexElements>(aero::vortex_elements(ps));
+    unit.elements = elements_;
+    unit.velocity = induced_velocity(u);
+  }
+  unit.dcp = std::move(u);
+  set_unit_solutions(std::move(unit));
+}
+
+Eigen::MatrixXd RigidAerodynamics::induced_velocity(const Eigen::MatrixXd& dcp) const {
+  if (!elements_) throw std::logic_error("induced_velocity: the model has linear forces (no force points)");
+  const aero::FieldPoints pts{elements_->px, elements_->py, elements_->pz, elements_->mirror};
+  return aero::induced_velocity(panels(), pts, mach(), dcp, &aic_.communicator());
 }
 
 Eigen::VectorXd moved_combination(const Eigen::VectorXd& c, const Eigen::Vector3d& d) {
@@ -54,11 +69,16 @@ CoefficientModel CoefficientModel::moved(const Eigen::Vector3d& point) const {
   ref.point = point;
   // rhs of rotation k about P': (e_k x (P - P')) . e = rhs_k + (e_k x d) . e with
   // d = P_old - P', and (v . e) = -sum_j v_j rhs_wind_j (aero/boundary_conditions.hpp).
-  Eigen::MatrixXd u = unit_dcp_;
+  // The induced velocities of the unit solutions recombine the same way.
+  UnitSolutions u = unit_;
   const Eigen::Vector3d d = ref_.point - point;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d v = Eigen::Vector3d::Unit(k).cross(d);
-    for (int j = 0; j < 3; ++j) u.col(aero::UnitRhs::rotation + k) -= v(j) * unit_dcp_.col(aero::UnitRhs::wind + j);
+    for (int j = 0; j < 3; ++j) {
+      u.dcp.col(aero::UnitRhs::rotation + k) -= v(j) * unit_.dcp.col(aero::UnitRhs::wind + j);
+      if (u.velocity.size())
+        u.velocity.col(aero::UnitRhs::rotation + k) -= v(j) * unit_.velocity.col(aero::UnitRhs::wind + j);
+    }
   }
   CoefficientModel m(ps_, ref, mach_, cdp_, std::move(u));
   m.set_increments(increments_);
@@ -85,16 +105,25 @@ void CoefficientModel::set_increments(const CoefficientIncrements& inc) {
   }
 }
 
-void CoefficientModel::set_unit_dcp(Eigen::MatrixXd unit_dcp) {
-  unit_dcp_ = std::move(unit_dcp);
-  if (!unit_dcp_.allFinite())
+void CoefficientModel::set_unit_solutions(UnitSolutions unit) {
+  unit_ = std::move(unit);
+  const Eigen::MatrixXd& u = unit_.dcp;
+  if (!u.allFinite())
     throw AnalysisError("lifting-pressure solution has non-finite values at Mach " + std::to_string(mach_));
   const aero::ForceMaps maps = aero::build_force_maps(ps_, ref_);
-  gf_ = maps.force * unit_dcp_;
-  gm_ = maps.moment * unit_dcp_;
-  ge_ = maps.nearfield * unit_dcp_;
-  const Eigen::MatrixXd g = maps.circulation * unit_dcp_;
+  const Eigen::MatrixXd g = maps.circulation * u;
   h_ = g.transpose() * maps.trefftz * g;
+  if (unit_.forces == aero::ForceModel::linear) {
+    gf_ = maps.force * u;
+    gm_ = maps.moment * u;
+    ge_ = maps.nearfield * u;
+    return;
+  }
+  if (!unit_.elements || unit_.velocity.cols() != u.cols())
+    throw std::logic_error("vortex forces need the induced velocity of every unit solution");
+  if (!unit_.velocity.allFinite())
+    throw AnalysisError("induced velocity at the force points has non-finite values at Mach " + std::to_string(mach_));
+  q_ = aero::vortex_force_forms(ps_, *unit_.elements, ref_, mach_, u, unit_.velocity);
 }
 
 // State layout: alpha beta phat qhat rhat delta_0 ... delta_{m-1}.
@@ -128,13 +157,23 @@ void CoefficientModel::evaluate(const T* s, T* out) const {
   using std::sin;
   const auto c = combination(s);
   const T alpha = s[0], beta = s[1];
-  const Eigen::Matrix<T, 3, 1> cf = gf_.cast<T>() * c;
-  const Eigen::Matrix<T, 3, 1> cm = gm_.cast<T>() * c;
-  const Eigen::Matrix<T, 3, 1> ce = ge_.cast<T>() * c;
-  const T w[3] = {cos(alpha) * cos(beta), -sin(beta), sin(alpha) * cos(beta)};
+  Eigen::Matrix<T, 3, 1> cf, cm;
+  T cdi;
+  if (unit_.forces == aero::ForceModel::linear) {
+    cf = gf_.cast<T>() * c;
+    cm = gm_.cast<T>() * c;
+    const Eigen::Matrix<T, 3, 1> ce = ge_.cast<T>() * c;
+    const T w[3] = {cos(alpha) * cos(beta), -sin(beta), sin(alpha) * cos(beta)};
+    cdi = mach_ < 1.0 ? T((c.transpose() * h_.cast<T>() * c)(0, 0)) : T(w[0] * ce(0) + w[1] * ce(1) + w[2] * ce(2));
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      cf(i) = (c.transpose() * q_.force[i].cast<T>() * c)(0, 0);
+      cm(i) = (c.transpose() * q_.moment[i].cast<T>() * c)(0, 0);
+    }
+    // Drag along the x stability axis (as AVL), cos(alpha) aft and sin(alpha) up.
+    cdi = cf(0) * cos(alpha) + cf(2) * sin(alpha);
+  }
   const T cl = -cf(0) * sin(alpha) + cf(2) * cos(alpha);
-  const T cdi = mach_ < 1.0 ? T((c.transpose() * h_.cast<T>() * c)(0, 0))
-                            : T(w[0] * ce(0) + w[1] * ce(1) + w[2] * ce(2));
   const T clb = -cm(0) / T(ref_.bref), cmb = cm(1) / T(ref_.cref), cnb = -cm(2) / T(ref_.bref);
   out[0] = cl;
   out[1] = T(cdp_) + cdi;
@@ -174,7 +213,7 @@ Eigen::VectorXd CoefficientModel::combination(const FlightCondition& fc) const {
 }
 
 Eigen::VectorXd CoefficientModel::pressures(const FlightCondition& fc) const {
-  return unit_dcp_ * combination(fc);
+  return unit_.dcp * combination(fc);
 }
 
 StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
@@ -197,6 +236,10 @@ StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
     evaluate(sc.data(), o);
     const int map[6] = {0, 1, 3, 4, 5, 6};  // CL CD CY Cl Cm Cn
     for (int k = 0; k < 6; ++k) r.derivatives.value(k, static_cast<Eigen::Index>(v)) = o[map[k]].imag() / h;
+  }
+  if (mach_ < 1.0) {
+    const Eigen::VectorXd c = combination(fc);
+    r.CDi_trefftz = (c.transpose() * h_ * c)(0, 0);
   }
   const double cla = r.derivatives.get("CL", "alpha"), cma = r.derivatives.get("Cm", "alpha");
   const double scale = r.derivatives.value.cwiseAbs().maxCoeff();

@@ -8,6 +8,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <complex>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "flexstab/aero/boundary_conditions.hpp"
 #include "flexstab/aero/corrections.hpp"
 #include "flexstab/aero/forces.hpp"
+#include "flexstab/aero/vortex_forces.hpp"
 
 namespace flexstab::analysis {
 
@@ -25,6 +27,9 @@ struct FlightCondition {
   std::vector<double> delta;  ///< one per control, in PanelSet::control_names order
 };
 
+/// CDi is the induced drag of the force model: the near-field drag of the vortex forces
+/// (leading-edge suction included), or, with linear forces, the Trefftz-plane drag
+/// (subsonic) or the near-field pressure drag (supersonic). CD = CDp + CDi.
 struct Coefficients {
   double CL = 0, CD = 0, CDi = 0, CY = 0, Cl = 0, Cm = 0, Cn = 0;
 };
@@ -45,6 +50,9 @@ struct StabilityResult {
   /// Neutral point, geometry length units: Xref - Cref Cm_a / CL_a; absent when CL_alpha is
   /// zero (a configuration with no lift due to alpha, e.g. a lone fin).
   std::optional<double> x_np;
+  /// Trefftz-plane induced drag of the same pressures (subsonic only), beside the force
+  /// model's CDi: the far-field check of the near-field drag.
+  std::optional<double> CDi_trefftz;
 };
 
 /// User increments to the coefficients (empirical data): constants (names CL CD CY Cl Cm
@@ -60,15 +68,27 @@ struct CoefficientIncrements {
 /// point is the rotation about the old one plus the wind Omega x d (see CoefficientModel::moved).
 Eigen::VectorXd moved_combination(const Eigen::VectorXd& c, const Eigen::Vector3d& d);
 
+/// The unit solutions of a model: lifting pressures of each unit right-hand side and,
+/// for the vortex force model, the perturbation velocity they induce at the force points.
+struct UnitSolutions {
+  Eigen::MatrixXd dcp;  ///< n x k, columns in aero::UnitRhs order
+  aero::ForceModel forces = aero::ForceModel::vortex;
+  std::shared_ptr<const aero::VortexElements> elements;  ///< vortex model: the force points
+  Eigen::MatrixXd velocity;  ///< vortex model: 3 P x k at elements' points, divided by V
+};
+
 /// Coefficients and derivatives of a linear pressure model: dCp = U c(state), U the
 /// lifting pressures of the unit right-hand sides (aero::UnitRhs) and c the state's
 /// combination of them. The rigid airplane (RigidAerodynamics) and each static-elastic
 /// airplane (analysis::StaticElastic, whose U carries the elastic increments) are models
 /// of this kind, so every table is computed by the same code for every column.
+/// Forces follow the model's aero::ForceModel: with vortex forces (the default) every
+/// coefficient is a quadratic form in c (aero/vortex_forces.hpp), with linear forces the
+/// force and moment are linear in c and the induced drag quadratic.
 class CoefficientModel {
  public:
   CoefficientModel(const geometry::PanelSet& panels, const aero::Reference& ref, double mach,
-                   double cdp, Eigen::MatrixXd unit_dcp);
+                   double cdp, UnitSolutions unit);
 
   Coefficients coefficients(const FlightCondition& fc) const;
   Eigen::VectorXd pressures(const FlightCondition& fc) const;  ///< dCp on every panel
@@ -81,7 +101,9 @@ class CoefficientModel {
   double mach() const { return mach_; }
   double cdp() const { return cdp_; }
   std::size_t control_count() const { return ps_.control_names.size(); }
-  const Eigen::MatrixXd& unit_dcp() const { return unit_dcp_; }
+  const Eigen::MatrixXd& unit_dcp() const { return unit_.dcp; }
+  const UnitSolutions& unit_solutions() const { return unit_; }
+  aero::ForceModel force_model() const { return unit_.forces; }
   /// The same airplane with moments and rates about `point` (geometry units) instead of
   /// the reference point: a rotation about the new point is the rotation about the old one
   /// plus the wind Omega x (P_old - P_new), so the rotation unit solutions take that
@@ -93,7 +115,7 @@ class CoefficientModel {
 
  protected:
   CoefficientModel(const geometry::PanelSet& panels, const aero::Reference& ref, double mach, double cdp);
-  void set_unit_dcp(Eigen::MatrixXd unit_dcp);
+  void set_unit_solutions(UnitSolutions unit);
 
  private:
   template <class T>
@@ -104,9 +126,13 @@ class CoefficientModel {
   const geometry::PanelSet& ps_;
   aero::Reference ref_;
   double mach_, cdp_;
-  Eigen::MatrixXd unit_dcp_;  ///< dCp of each unit right-hand side (n x k)
-  // Reduced maps: coefficient vector -> forces, moments, near-field drag, strip circulation.
-  Eigen::MatrixXd gf_, gm_, ge_, h_;
+  UnitSolutions unit_;
+  // Linear forces: coefficient vector -> forces, moments, near-field drag (reduced maps).
+  Eigen::MatrixXd gf_, gm_, ge_;
+  // Trefftz-plane drag c^T h c (both models; the linear model's subsonic CDi).
+  Eigen::MatrixXd h_;
+  // Vortex forces: the quadratic forms.
+  aero::QuadraticForces q_;
   CoefficientIncrements increments_;
   Eigen::Matrix<double, 7, 1> inc0_ = Eigen::Matrix<double, 7, 1>::Zero();  ///< CL CD CDi CY Cl Cm Cn
   Eigen::MatrixXd incd_;  ///< 7 x state: derivative increments
@@ -120,15 +146,21 @@ class RigidAerodynamics : public CoefficientModel {
  public:
   RigidAerodynamics(const geometry::PanelSet& panels, const aero::Reference& ref, double mach,
                     double cdp = 0.0, const aero::AicOptions& options = {},
-                    const aero::AeroCorrections& corrections = {});
+                    const aero::AeroCorrections& corrections = {},
+                    aero::ForceModel forces = aero::ForceModel::linear);
 
   const aero::AicSystem& aic() const { return aic_; }
   /// dCp of right-hand sides over every panel, with the corrections (use this, not aic()).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const { return solver_.solve(rhs); }
+  /// Induced velocity at the force points (3 P x k) of pressure columns (n x k): what a
+  /// model built on these solutions needs for vortex forces (StaticElastic's elastic
+  /// pressures). Shared among the AIC's ranks.
+  Eigen::MatrixXd induced_velocity(const Eigen::MatrixXd& dcp) const;
 
  private:
   aero::AicSystem aic_;
   aero::CorrectedSolver solver_;
+  std::shared_ptr<const aero::VortexElements> elements_;  ///< vortex forces: the force points
 };
 
 }  // namespace flexstab::analysis

@@ -16,6 +16,7 @@ AeroelasticOperators::AeroelasticOperators(const RigidAerodynamics& r, const str
   if (!W.allFinite()) throw AnalysisError("elastic-incidence solution has non-finite values");
   Q = L * W;
   P = L * r.unit_dcp();
+  if (r.force_model() == aero::ForceModel::vortex) VW = r.induced_velocity(W);
 }
 
 double divergence_pressure(const AeroelasticOperators& ops, const Eigen::MatrixXd& G) {
@@ -50,7 +51,10 @@ StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::Matri
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
   unit_deflection_ = lu.solve(q * G * ops.P);
   if (!unit_deflection_.allFinite()) throw AnalysisError("static-elastic solution has non-finite values");
-  set_unit_dcp(ops.rigid.unit_dcp() + ops.W * unit_deflection_);
+  UnitSolutions u = ops.rigid.unit_solutions();
+  u.dcp += ops.W * unit_deflection_;
+  if (u.forces == aero::ForceModel::vortex) u.velocity += ops.VW * unit_deflection_;
+  set_unit_solutions(std::move(u));
   set_increments(ops.rigid.increments());
 }
 

@@ -36,6 +36,7 @@ struct AeroelasticOperators {
   Eigen::MatrixXd W;  ///< panels x dofs: dCp per unit structural DOF
   Eigen::MatrixXd Q;  ///< dofs x dofs: nodal loads per unit q and unit DOF (L W)
   Eigen::MatrixXd P;  ///< dofs x unit columns: nodal loads per unit q of each rigid unit solution
+  Eigen::MatrixXd VW; ///< vortex forces: induced velocity at the force points per unit DOF (3 P x dofs)
 };
 
 /// The divergence dynamic pressure (Pa) for flexibility G; +infinity when I - q G Q is

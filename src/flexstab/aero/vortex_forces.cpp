@@ -1,0 +1,272 @@
+#include "flexstab/aero/vortex_forces.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace flexstab::aero {
+
+const char* to_string(ForceModel m) { return m == ForceModel::vortex ? "vortex" : "linear"; }
+
+namespace {
+
+using Key = std::array<long long, 4>;
+
+/// Segments of one surface share their side edges bit for bit (geometry/panel_set.cpp
+/// builds a strip's edge b and the next strip's edge a from the same numbers), and the two
+/// halves of a YDUPLICATE surface meet at y = 0 with the same chordwise nodes; a key on
+/// rounded coordinates finds them.
+struct SegmentKeys {
+  double tol;
+  Key operator()(double x0, double y, double z, double len) const {
+    return {std::llround(x0 / tol), std::llround(y / tol), std::llround(z / tol), std::llround(len / tol)};
+  }
+};
+
+/// Antiderivative in u, zero at u = 0, of asinh(A/|u| - mu sgn(u)): the normalwash shape
+/// of a swept segment (see MeanCorrection). For u > 0, with a = 1 + mu^2, b = -2 A mu,
+/// c = A^2: u asinh(A/u - mu) + A/sqrt(a) ln(2 sqrt(a (a u^2 + b u + c)) + 2 a u + b);
+/// for u < 0 the same with mu -> -mu, reflected.
+double segment_antiderivative(double u, double A, double mu) {
+  if (u == 0.0) return 0.0;
+  if (A == 0.0) return -std::abs(u) * std::asinh(mu);
+  auto P = [A](double v, double m) {  // v > 0, from v = 0+
+    const double a = 1.0 + m * m, b = -2.0 * A * m, sa = std::sqrt(a);
+    const double at0 = A / sa * std::log(2.0 * sa * std::abs(A) + b);
+    return v * std::asinh(A / v - m) + A / sa * std::log(2.0 * sa * std::sqrt(a * v * v + b * v + A * A) + 2.0 * a * v + b) - at0;
+  };
+  return u > 0.0 ? P(u, mu) : -P(-u, -mu);
+}
+
+/// Mean over [u0, u1] minus the value at u_at of -[asinh(A2/|u| - mu sgn u) -
+/// asinh(A1/|u| - mu sgn u)].
+double segment_mean_minus_point(double u0, double u1, double u_at, double A1, double A2, double mu) {
+  auto F = [mu](double u, double A) { return std::asinh(A / std::abs(u) - (u > 0 ? mu : -mu)); };
+  const double mean = -((segment_antiderivative(u1, A2, mu) - segment_antiderivative(u0, A2, mu)) -
+                        (segment_antiderivative(u1, A1, mu) - segment_antiderivative(u0, A1, mu))) /
+                      (u1 - u0);
+  const double at = -(F(u_at, A2) - F(u_at, A1));
+  return mean - at;
+}
+
+/// The mean-over-the-panel corrections of every loaded panel (see MeanCorrection).
+void mean_corrections(const geometry::PanelSet& ps, VortexElements& e) {
+  const std::size_t ns = ps.strips.size();
+  double scale = 1e-30;
+  for (std::size_t i = 0; i < ps.size(); ++i) scale = std::max({scale, std::abs(ps.xa[i]) + ps.ca[i], std::abs(ps.ya[i]), std::abs(ps.za[i])});
+  // Coplanar strips and their side edges in each other's span coordinate.
+  std::vector<Eigen::Vector3d> normal(ns), edge_a(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    const auto& st = ps.strips[s];
+    normal[s] = Eigen::Vector3d(0, -st.span_axis.z(), st.span_axis.y());
+    const int p = st.first_panel;
+    edge_a[s] = Eigen::Vector3d(0, ps.ya[p], ps.za[p]);
+  }
+  constexpr double kReach = 6.0;  // in chords of panel i: beyond it the correction is < 1e-3 of the log's
+  for (std::size_t S = 0; S < ns; ++S) {
+    const auto& st = ps.strips[S];
+    if (ps.surfaces[st.surface].noload) continue;
+    const Eigen::Vector3d& sa = st.span_axis;
+    struct Near { std::size_t strip; double s_a, s_b; };
+    std::vector<Near> near;
+    for (std::size_t T = 0; T < ns; ++T) {
+      if (std::abs(normal[S].dot(normal[T])) < 1.0 - 1e-12) continue;
+      const int p = ps.strips[T].first_panel;
+      const Eigen::Vector3d a(0, ps.ya[p], ps.za[p]), b(0, ps.yb[p], ps.zb[p]);
+      if (std::abs((a - edge_a[S]).dot(normal[S])) > 1e-9 * scale) continue;
+      near.push_back({T, (a - edge_a[S]).dot(sa), (b - edge_a[S]).dot(sa)});
+    }
+    for (int r = 0; r < st.panel_count; ++r) {
+      const int j = st.first_panel + r;
+      const double sg = (Eigen::Vector3d(0, ps.gy[j], ps.gz[j]) - edge_a[S]).dot(sa);
+      const double le_j = ps.xa[j] + (ps.xb[j] - ps.xa[j]) * sg / st.width;
+      const double c_j = ps.ca[j] + (ps.cb[j] - ps.ca[j]) * sg / st.width;
+      const double reach = kReach * c_j;
+      for (const auto& nt : near) {
+        const double lo = std::min(nt.s_a, nt.s_b), hi = std::max(nt.s_a, nt.s_b);
+        if (std::max({0.0, lo - sg, sg - hi}) > reach) continue;
+        const auto& tt = ps.strips[nt.strip];
+        for (int i = 0; i < tt.panel_count; ++i) {
+          const int q = tt.first_panel + i;
+          for (int line = 0; line < 2; ++line) {
+            // The line through q's corners, in S's span coordinate.
+            const double xa = ps.xa[q] + (line ? ps.ca[q] : 0.0), xb = ps.xb[q] + (line ? ps.cb[q] : 0.0);
+            const double m = (xb - xa) / (nt.s_b - nt.s_a);
+            const double x_at = xa + m * (sg - nt.s_a);
+            const double u0 = le_j - x_at, u1 = u0 + c_j, u_at = ps.gx[j] - x_at;
+            const double gap = u0 > 0 ? u0 : (u1 < 0 ? -u1 : 0.0);
+            if (gap > reach || std::abs(u_at) < 1e-12 * c_j) continue;
+            e.mean_correction[j].push_back({q, line ? 1.0 : -1.0, u0, u1, u_at, lo - sg, hi - sg, m});
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+VortexElements vortex_elements(const geometry::PanelSet& ps) {
+  VortexElements e;
+  const std::size_t n = ps.size();
+  double scale = 1e-30;
+  for (std::size_t i = 0; i < n; ++i)
+    scale = std::max({scale, std::abs(ps.xa[i]) + ps.ca[i], std::abs(ps.ya[i]), std::abs(ps.za[i]),
+                      std::abs(ps.xb[i]) + ps.cb[i], std::abs(ps.yb[i]), std::abs(ps.zb[i])});
+  const SegmentKeys key{1e-10 * scale};
+
+  e.px = ps.gx, e.py = ps.gy, e.pz = ps.gz;
+  e.tau.resize(3, static_cast<Eigen::Index>(n));
+  e.loaded.assign(n, 1);
+  e.taper.assign(n, {});
+  e.mean_correction.assign(n, {});
+  std::map<Key, int> by_key;  // segment index
+  for (const auto& st : ps.strips) {
+    const bool noload = ps.surfaces[st.surface].noload;
+    const int p0 = st.first_panel, nc = st.panel_count;
+    for (int r = 0; r < nc; ++r) {
+      const int j = p0 + r;
+      // Bound vortex lines parallel to the leading edge: s + (dx_le/ds) x.
+      const double m = (ps.xb[j] - ps.xa[j]) / st.width;
+      e.tau.col(j) = st.span_axis + m * Eigen::Vector3d::UnitX();
+      e.loaded[j] = noload ? 0 : 1;
+      if (noload) continue;
+      // Taper sheets of the panels ahead in the strip, lying on panel j.
+      for (int i = 0; i < r; ++i) {
+        const int q = p0 + i;
+        if (ps.cb[q] != ps.ca[q]) e.taper[j].push_back({q, -(ps.cb[q] - ps.ca[q]) / st.width});
+      }
+    }
+    if (noload) continue;
+    // Side-edge lines: -dPhi at edge a, +dPhi at edge b.
+    for (int side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? -1.0 : 1.0;
+      for (int r = 0; r < nc; ++r) {
+        const int j = p0 + r;
+        const double x0 = side == 0 ? ps.xa[j] : ps.xb[j];
+        const double len = side == 0 ? ps.ca[j] : ps.cb[j];
+        const double y = side == 0 ? ps.ya[j] : ps.yb[j];
+        const double z = side == 0 ? ps.za[j] : ps.zb[j];
+        if (!(len > 0.0)) continue;  // a pointed tip: no line over the surface
+        const Key k = key(x0, y, z, len);
+        auto it = by_key.find(k);
+        if (it == by_key.end()) {
+          VortexElements::Segment s;
+          s.point = static_cast<int>(e.px.size());
+          s.x0 = x0, s.length = len, s.y = y, s.z = z;
+          e.px.push_back(x0 + 0.5 * len), e.py.push_back(y), e.pz.push_back(z);
+          it = by_key.emplace(k, static_cast<int>(e.segments.size())).first;
+          e.segments.push_back(std::move(s));
+        }
+        auto& s = e.segments[it->second];
+        for (int i = 0; i < r; ++i) {
+          const int q = p0 + i;
+          s.constant.push_back({q, sign * (side == 0 ? ps.ca[q] : ps.cb[q])});
+        }
+        s.ramp.push_back({j, sign});
+      }
+    }
+  }
+  mean_corrections(ps, e);
+  // Mirror partners of the points, when the panel set is symmetric.
+  if (ps.symmetric()) {
+    e.mirror.assign(e.px.size(), -1);
+    for (std::size_t i = 0; i < n; ++i) e.mirror[i] = ps.mirror[i];
+    bool complete = true;
+    for (const auto& s : e.segments) {
+      const auto it = by_key.find(key(s.x0, -s.y, s.z, s.length));
+      if (it == by_key.end()) { complete = false; break; }
+      e.mirror[s.point] = e.segments[it->second].point;
+    }
+    if (!complete) e.mirror.clear();
+  }
+  return e;
+}
+
+QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexElements& el, const Reference& ref,
+                                   double mach, const Eigen::MatrixXd& dcp, const Eigen::MatrixXd& vel) {
+  const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
+  const Eigen::Index k = dcp.cols();
+  if (dcp.rows() != n || vel.rows() != 3 * static_cast<Eigen::Index>(el.point_count()) || vel.cols() != k || k < 6)
+    throw std::invalid_argument("vortex_force_forms: unit solutions do not match the panels or the force points");
+  // Each element e contributes weight * (l_e . c) ((M_e c) x d_e) at arm r_e: l_e the
+  // strength row (combination of dCp rows), M_e = (free stream + rotation at r_e) + the
+  // induced velocity at its point. Stacked, the forms are L^T R_i.
+  std::vector<Eigen::RowVectorXd> left;
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> fcol, mcol;
+  const double inv_s = 1.0 / ref.sref;
+  const double beta = mach < 1.0 ? std::sqrt(1.0 - mach * mach) : 0.0;
+  auto add = [&](const Eigen::RowVectorXd& l, const Eigen::Vector3d& r, int point, const Eigen::Vector3d& d,
+                 const Eigen::MatrixXd* extra = nullptr) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> m = vel.middleRows(3 * point, 3);
+    if (extra) m += *extra;
+    // Air velocity relative to the body per unit column: wind w, and -(Omega x rho) for
+    // rotation (aero/boundary_conditions.hpp).
+    const Eigen::Vector3d rho = r - ref.point;
+    for (int c = 0; c < 3; ++c) {
+      m(c, UnitRhs::wind + c) += 1.0;
+      m.col(UnitRhs::rotation + c) -= Eigen::Vector3d::Unit(c).cross(rho);
+    }
+    Eigen::Matrix<double, 3, Eigen::Dynamic> f(3, k), mo(3, k);
+    for (Eigen::Index c = 0; c < k; ++c) {
+      const Eigen::Vector3d fc = Eigen::Vector3d(m.col(c)).cross(d);
+      f.col(c) = fc;
+      mo.col(c) = rho.cross(fc);
+    }
+    left.push_back(l);
+    fcol.push_back(std::move(f));
+    mcol.push_back(std::move(mo));
+  };
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!el.loaded[j]) continue;
+    const Eigen::Vector3d g = ps.centroid(j);
+    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(3, k);
+    if (beta > 0.0) {
+      Eigen::RowVectorXd dw = Eigen::RowVectorXd::Zero(k);
+      for (const auto& mc : el.mean_correction[j]) {
+        // The segment's normalwash is sqrt(beta^2 + m^2)/(8 pi) times -[asinh(A2/|u|) -
+        // asinh(A1/|u|)] per unit dCp_q, A = a (beta^2 + m^2)/beta (see MeanCorrection).
+        const double k2 = beta * beta + mc.m * mc.m, f = k2 / beta;
+        const double d = segment_mean_minus_point(mc.u0, mc.u1, mc.u_at, mc.a1 * f, mc.a2 * f, mc.m / beta);
+        dw += (mc.sign * std::sqrt(k2) / (8.0 * std::numbers::pi) * d) * dcp.row(mc.panel);
+      }
+      mean = ps.normal(j) * dw;
+    }
+    add(ps.area[j] * inv_s * dcp.row(j), g, static_cast<int>(j), el.tau.col(j), &mean);
+    if (!el.taper[j].empty()) {
+      Eigen::RowVectorXd t = Eigen::RowVectorXd::Zero(k);
+      for (const auto& [q, a] : el.taper[j]) t += a * dcp.row(q);
+      add(ps.area[j] * inv_s * t, g, static_cast<int>(j), Eigen::Vector3d::UnitX());
+    }
+  }
+  // Two-point Gauss along each segment: exact for the strength (linear) times the free
+  // stream and rotation (linear) times the moment arm (linear).
+  const double g1 = 0.5 * (1.0 - 1.0 / std::sqrt(3.0)), g2 = 0.5 * (1.0 + 1.0 / std::sqrt(3.0));
+  for (const auto& s : el.segments) {
+    Eigen::RowVectorXd a = Eigen::RowVectorXd::Zero(k), b = Eigen::RowVectorXd::Zero(k);
+    for (const auto& [q, c] : s.constant) a += c * dcp.row(q);
+    for (const auto& [q, c] : s.ramp) b += c * dcp.row(q);
+    for (double t : {g1, g2}) {
+      const double xi = t * s.length;
+      add(0.5 * s.length * inv_s * (a + xi * b), Eigen::Vector3d(s.x0 + xi, s.y, s.z), s.point,
+          Eigen::Vector3d::UnitX());
+    }
+  }
+  const Eigen::Index ne = static_cast<Eigen::Index>(left.size());
+  Eigen::MatrixXd L(ne, k);
+  for (Eigen::Index e = 0; e < ne; ++e) L.row(e) = left[e];
+  QuadraticForces out;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::MatrixXd rf(ne, k), rm(ne, k);
+    for (Eigen::Index e = 0; e < ne; ++e) {
+      rf.row(e) = fcol[e].row(i);
+      rm.row(e) = mcol[e].row(i);
+    }
+    out.force[i] = L.transpose() * rf;
+    out.moment[i] = L.transpose() * rm;
+  }
+  return out;
+}
+
+}  // namespace flexstab::aero
