@@ -2,6 +2,7 @@
 // camber lines it builds (camber.hpp).  Data files: tests/data/avl/.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -244,16 +245,35 @@ TEST(AvlReaderFullFile, SurfaceFlagsNowakeNoalbeNoloadAreReadBack) {
   EXPECT_EQ(p.nspan, 2);
 }
 
-TEST(AvlReaderFullFile, WarnsOnceEachForClafCdclDesignNamingFileAndLine) {
+TEST(AvlReaderFullFile, ClafCdclAndDesignAreStoredOnTheirSections) {
   const auto g = read_avl(data_path("full.avl"));
-  const std::string f = data_path("full.avl");
-  ASSERT_EQ(g.warnings.size(), 3u);
-  EXPECT_TRUE(has_warning(g, f + ":39:", "CLAF")) << g.warnings[0];
-  EXPECT_TRUE(has_warning(g, f + ":39:", "thickness lift-slope correction ignored"));
-  EXPECT_TRUE(has_warning(g, f + ":41:", "CDCL"));
-  EXPECT_TRUE(has_warning(g, f + ":41:", "profile drag polar is not part of linear theory"));
-  EXPECT_TRUE(has_warning(g, f + ":52:", "DESIGN"));
-  EXPECT_TRUE(has_warning(g, f + ":52:", "twist1"));
+  const auto& s0 = g.surfaces[0].sections[0];
+  const auto& s1 = g.surfaces[0].sections[1];
+  EXPECT_DOUBLE_EQ(s0.claf, 1.09);
+  EXPECT_DOUBLE_EQ(s1.claf, 1.0);  // AVL's default
+  const std::array<double, 6> polar{-0.5, 0.012, 0.4, 0.008, 1.2, 0.020};
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(s0.cdcl.v[k], polar[k]);
+  EXPECT_TRUE(s1.cdcl.empty());
+  EXPECT_TRUE(s0.designs.empty());
+  ASSERT_EQ(s1.designs.size(), 1u);
+  EXPECT_EQ(s1.designs[0].name, "twist1");
+  EXPECT_DOUBLE_EQ(s1.designs[0].weight, -0.5);
+  EXPECT_EQ(s1.designs[0].line, 52);
+}
+
+// CLAF, CDCL, DESIGN, NOWAKE and NOALBE are honoured; COMPONENT/INDEX is kept as data only,
+// so the file's one warning names it, with both surfaces, and nothing else.
+TEST(AvlReaderFullFile, OneWarningNamesComponentWithItsSurfacesAndNothingElse) {
+  const auto g = read_avl(data_path("full.avl"));
+  ASSERT_EQ(g.warnings.size(), 1u);
+  const std::string& w = g.warnings[0];
+  EXPECT_EQ(w.rfind(data_path("full.avl") + ": read but not honoured: ", 0), 0u) << w;
+  EXPECT_NE(w.find("COMPONENT: junction handling between surfaces of one component is not applied yet"),
+            std::string::npos) << w;
+  EXPECT_NE(w.find("'Wing' (line 20)"), std::string::npos) << w;
+  EXPECT_NE(w.find("'Horizontal Tail' (line 59)"), std::string::npos) << w;
+  for (const char* honoured : {"CLAF", "CDCL", "DESIGN", "NOWAKE", "NOALBE"})
+    EXPECT_EQ(w.find(honoured), std::string::npos) << honoured << " in: " << w;
 }
 
 TEST(AvlReaderFullFile, CrlfLineEndingsReadTheSame) {
@@ -566,10 +586,19 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"NspanWithoutSspace", kHeader + "SURFACE\nW\n4 1.0 8\n", 8, "Sspace", "together"},
         ErrorCase{"CspaceOutOfRange", kHeader + "SURFACE\nW\n4 5.0\n", 8, "Cspace", "-3..3"},
         ErrorCase{"SurfaceMissingNameAndData", kHeader + "SURFACE\n", 6, "SURFACE name", "end of file"},
-        ErrorCase{"ChordZero", kHeader + kSurf + "SECTION\n0 0 0 0 0\nSECTION\n0 1 0 1 0\n", 10,
-                  "Chord", "> 0"},
+        ErrorCase{"ChordZeroOnBothSectionsOfAnInterval",
+                  kHeader + kSurf + "SECTION\n0 0 0 1 0\nSECTION\n0 1 0 0 0\nSECTION\n0 2 0 0 0\n", 13,
+                  "SECTION Chord", "two zero chords"},
         ErrorCase{"ChordNegative", kHeader + kSurf + "SECTION\n0 0 0 1 0\nSECTION\n0 1 0 -1 0\n", 12,
-                  "Chord", "> 0"},
+                  "Chord", ">= 0"},
+        ErrorCase{"ClafOutOfAvlRange", kHeader + kSurf + "SECTION\n0 0 0 1 0\nCLAF\n2.0\n", 12, "CLaf",
+                  "0 < CLaf < 2"},
+        ErrorCase{"CdclRepeatedCl", kHeader + kSurf + "SECTION\n0 0 0 1 0\nCDCL\n-0.5 0.01 0.4 0.008 0.4 0.02\n",
+                  12, "CDCL", "three different CL values"},
+        ErrorCase{"DesignWithoutName", kHeader + kSurf + "SECTION\n0 0 0 1 0\nDESIGN\n0.5\n", 12,
+                  "DESIGN DName", "name"},
+        ErrorCase{"DesignBadWeight", kHeader + kSurf + "SECTION\n0 0 0 1 0\nDESIGN\ntwist x\n", 12,
+                  "Wdes", "'x'"},
         ErrorCase{"SectionMissingAinc", kHeader + kSurf + "SECTION\n0 0 0 1\n", 10, "Ainc",
                   "5 numbers"},
         ErrorCase{"SectionNspanWithoutSspace", kHeader + kSurf + "SECTION\n0 0 0 1 0 5\n", 10,
@@ -622,7 +651,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"CdclMissingValues", kHeader + kSurf + "SECTION\n0 0 0 1 0\nCDCL\n-0.5 0.01 0.4 0.008\n",
                   12, "CL3", "6 numbers"},
         ErrorCase{"BodyIsNotSupported", kHeader + "BODY\nFuselage\n12 1.0\n", 6, "BODY",
-                  "slender bodies are not supported yet"},
+                  "slender bodies are not supported yet; --skip-bodies"},
         ErrorCase{"BfileIsNotSupported", kHeader + kSurf + "BFILE\nfus.dat\n", 9, "BFILE",
                   "slender bodies are not supported yet"}),
     [](const ::testing::TestParamInfo<ErrorCase>& info) { return std::string(info.param.name); });
@@ -644,9 +673,10 @@ TEST(AvlReaderFile, SkipBodiesSkipsTheBodyBlockWithAWarning) {
   ASSERT_EQ(g.surfaces.size(), 1u);
   EXPECT_EQ(g.surfaces[0].name, "Wing");
   EXPECT_TRUE(g.surfaces[0].yduplicate);
-  ASSERT_EQ(g.warnings.size(), 1u);
-  EXPECT_TRUE(has_warning(g, data_path("body.avl") + ":7:", "Fuselage"));
-  EXPECT_TRUE(has_warning(g, ":7:", "slender bodies are not supported yet"));
+  ASSERT_EQ(g.warnings.size(), 1u);  // the file's one "not honoured" warning
+  EXPECT_TRUE(has_warning(g, data_path("body.avl") + ": read but not honoured", "'Fuselage' (line 7)"));
+  EXPECT_TRUE(has_warning(g, "BODY skipped", "slender bodies are not supported yet"));
+  EXPECT_FALSE(has_warning(g, "", "COMPONENT"));  // no COMPONENT in the file: not named
 }
 
 TEST(AvlReaderFile, SkippedBodyWithUnknownKeywordIsStillAnError) {
@@ -689,6 +719,68 @@ TEST(AvlReaderRobustness, EveryTruncationAndEveryGarbledLineGivesResultOrInputEr
   }
   for (std::size_t n = 0; n <= text.size(); n += 7) try_parse(text.substr(0, n));
   EXPECT_GT(errors, 0);
+}
+
+// =====================================================================================
+// Keywords honoured since the "Every AVL file" issue: zero chords, CLAF, CDCL, DESIGN.
+
+TEST(AvlReaderSections, ZeroChordIsAPointedTipAndScalesToZero) {
+  const auto g = parse_text(kHeader + "SURFACE\nW\n4 1.0 8 1.0\nSCALE\n2 1 1\nSECTION\n0 0 0 1 0\n"
+                                      "SECTION\n1 2 0 0 0\n");
+  ASSERT_EQ(g.surfaces[0].sections.size(), 2u);
+  EXPECT_DOUBLE_EQ(g.surfaces[0].sections[1].chord, 0.0);
+  EXPECT_DOUBLE_EQ(g.surfaces[0].sections[0].chord, 2.0);
+  EXPECT_TRUE(g.warnings.empty());
+}
+
+// AVL ainput.f (CDCL): the three points are sorted by CL; a CDCL before the first SECTION is
+// the default of every section of the surface (CLCDSRF), a section's own CDCL wins.
+TEST(AvlReaderSections, CdclIsSortedByClAndASurfaceCdclIsEachSectionsDefault) {
+  const auto g = parse_text(kHeader + "SURFACE\nW\n4 1.0 8 1.0\nCDCL\n1.2 0.02 -0.5 0.012 0.4 0.008\n"
+                                      "SECTION\n0 0 0 1 0\nSECTION\n0 1 0 1 0\nCDCL\n0.1 0.01 -0.2 0.03 0.9 0.04\n"
+                                      "SECTION\n0 2 0 1 0\n");
+  const auto& secs = g.surfaces[0].sections;
+  ASSERT_EQ(secs.size(), 3u);
+  const std::array<double, 6> surface{-0.5, 0.012, 0.4, 0.008, 1.2, 0.02};
+  const std::array<double, 6> own{-0.2, 0.03, 0.1, 0.01, 0.9, 0.04};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_DOUBLE_EQ(secs[0].cdcl.v[k], surface[k]);
+    EXPECT_DOUBLE_EQ(secs[1].cdcl.v[k], own[k]);
+    EXPECT_DOUBLE_EQ(secs[2].cdcl.v[k], surface[k]);
+  }
+  // The next surface starts without a default.
+  const auto h = parse_text(kHeader + "SURFACE\nW\n4 1.0 8 1.0\nCDCL\n-0.5 0.012 0.4 0.008 1.2 0.02\n"
+                                      "SECTION\n0 0 0 1 0\nSECTION\n0 1 0 1 0\n" + kWing);
+  EXPECT_FALSE(h.surfaces[0].sections[1].cdcl.empty());
+  EXPECT_TRUE(h.surfaces[1].sections[0].cdcl.empty());
+}
+
+TEST(AvlReaderSections, CdclWithZeroMinimumDragIsNamedInTheWarning) {
+  const auto g = parse_text(kHeader + kWing + "CDCL\n-0.5 0.012 0.4 0.0 1.2 0.02\n");
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_TRUE(has_warning(g, "inline.avl: read but not honoured", "CDCL with CD = 0 at the minimum-drag point"));
+  EXPECT_TRUE(has_warning(g, "", "(lines 13)"));
+}
+
+TEST(AvlReaderSections, DesignWeightDefaultsToOneAndEachDeclarationIsKept) {
+  const auto g = parse_text(kHeader + kWing + "DESIGN\ntwist\nDESIGN\ncamb 0.25\n");
+  const auto& d = g.surfaces[0].sections[1].designs;
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].name, "twist");
+  EXPECT_DOUBLE_EQ(d[0].weight, 1.0);  // AVL: GAING = 1 when the line gives no weight
+  EXPECT_EQ(d[0].line, 13);
+  EXPECT_EQ(d[1].name, "camb");
+  EXPECT_DOUBLE_EQ(d[1].weight, 0.25);
+  EXPECT_TRUE(g.warnings.empty());
+}
+
+TEST(AvlReaderSections, ComponentIsNamedOnlyWhenGiven) {
+  EXPECT_TRUE(parse_text(kHeader + kWing).warnings.empty());
+  const auto g = parse_text(kHeader + "SURFACE\nW\n4 1.0 8 1.0\nCOMPONENT\n3\nSECTION\n0 0 0 1 0\nSECTION\n0 1 0 1 0\n");
+  EXPECT_EQ(g.surfaces[0].component, 3);
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_TRUE(has_warning(g, "inline.avl: read but not honoured", "COMPONENT: junction handling"));
+  EXPECT_TRUE(has_warning(g, "", "'W' (line 9)"));
 }
 
 }  // namespace

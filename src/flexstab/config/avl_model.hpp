@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flexstab/config/camber.hpp"
+#include "flexstab/config/profile_drag.hpp"
 
 namespace flexstab::config {
 
@@ -26,15 +27,28 @@ struct AvlControl {
   int line = 0;              ///< line of the CONTROL keyword
 };
 
+/// One DESIGN declaration of a section: its incidence changes by weight x the design
+/// variable's value (degrees), AVL's GAING.
+struct AvlDesign {
+  std::string name;     ///< design variable name (shared across sections/surfaces)
+  double weight = 1.0;  ///< Wdes; 1 when the line gives none (AVL)
+  int line = 0;         ///< line of the DESIGN keyword
+};
+
 /// One SECTION of a surface (final values: SCALE/TRANSLATE/ANGLE applied).
 struct AvlSection {
   Vec3 xle{0, 0, 0};    ///< leading-edge point
-  double chord = 0.0;   ///< chord (scaled by the surface's x scale)
+  double chord = 0.0;   ///< chord (scaled by the surface's x scale); 0 at a pointed tip
   double ainc_deg = 0.0;  ///< incidence, degrees (surface ANGLE added)
   int nspan = 0;        ///< spanwise vortices up to the next section; 0 if absent
   double sspace = 0.0;  ///< spanwise spacing parameter up to the next section
   CamberLine camber;    ///< flat unless NACA / AIRFOIL / AFILE given
   std::vector<AvlControl> controls;
+  std::vector<AvlDesign> designs;
+  double claf = 1.0;    ///< CLAF: section lift slope / (2 pi); 1 if not given
+  /// CDCL polar (sorted by CL as AVL stores it); the surface's CDCL given before its first
+  /// SECTION when the section gives none; empty (no profile drag) if neither.
+  ProfilePolar cdcl;
   int line = 0;         ///< line of the SECTION keyword
 };
 
@@ -45,7 +59,7 @@ struct AvlSurface {
   double cspace = 0.0;  ///< chordwise spacing parameter (0 uniform, 1 cosine, 2 sine, -2 -sine, blends)
   int nspan = 0;        ///< spanwise vortices over the whole surface; 0 if given per section
   double sspace = 0.0;  ///< spanwise spacing parameter for the whole surface
-  int component = 0;    ///< COMPONENT (or INDEX) value; 0 if none given
+  int component = 0;    ///< COMPONENT (or INDEX) value; 0 if none given (kept as data: not used yet)
   bool yduplicate = false;  ///< mirror image about y = ydup to be created by the builder
   double ydup = 0.0;        ///< y of the mirror plane (final coordinates)
   bool nowake = false, noalbe = false, noload = false;
@@ -64,8 +78,9 @@ struct AvlGeometry {
   Vec3 xyzref{0, 0, 0};
   double cdp = 0.0;     ///< 0 if the optional line is absent
   std::vector<AvlSurface> surfaces;
-  /// One line per input that was read but is not honoured (CLAF, CDCL, DESIGN, skipped
-  /// bodies, ...), each "file:line: what".
+  /// Warnings, each "file:line: what" (extra values, repeated keywords, ...), and at most
+  /// one "file: read but not honoured: ..." naming every input that flexstab does not
+  /// honour (COMPONENT, skipped bodies, ...), with its lines.
   std::vector<std::string> warnings;
 };
 

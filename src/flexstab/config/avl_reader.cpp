@@ -1,6 +1,7 @@
 #include "flexstab/config/avl_reader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -105,6 +106,10 @@ std::string num(double v) {
   return s.str();
 }
 
+const char* const kBodiesNotSupported =
+    "slender bodies are not supported yet; --skip-bodies (skip_bodies: true in a case file) "
+    "skips BODY blocks with a warning";
+
 const char* const kKnownKeywords =
     "SURFACE, COMPONENT, INDEX, YDUPLICATE, SCALE, TRANSLATE, ANGLE, NOWAKE, NOALBE, "
     "NOLOAD, SECTION, NACA, AIRFOIL, AFILE, CONTROL, CLAF, CDCL, DESIGN, BODY, BFILE";
@@ -119,6 +124,7 @@ class Parser {
     header();
     while (pos_ < lines_.size()) keyword(lines_[pos_++]);
     finish_surface();
+    not_honoured_warning();
     return std::move(g_);
   }
 
@@ -135,7 +141,13 @@ class Parser {
   AvlSurface surf_;
   Vec3 scale_{1, 1, 1}, translate_{0, 0, 0};
   double angle_ = 0.0;
+  ProfilePolar surface_cdcl_;   // CDCL given before the surface's first SECTION
   std::set<std::string> seen_;  // surface-level keywords given so far
+
+  // Inputs read but not honoured, for the one warning of the file.
+  std::vector<std::string> component_uses_;  // "'name' (line n)"
+  std::vector<std::string> skipped_bodies_;  // "'name' (line n)"
+  std::vector<int> cdcl_without_cdmin_;      // CDCL lines whose CDmin is 0
 
   [[noreturn]] void fail(int line, const std::string& field, const std::string& expected,
                          const std::string& found) const {
@@ -144,6 +156,32 @@ class Parser {
 
   void warn(int line, const std::string& what) {
     g_.warnings.push_back(file_ + ":" + std::to_string(line) + ": " + what);
+  }
+
+  /// One warning naming every input of the file that was read but is not honoured.
+  void not_honoured_warning() {
+    std::vector<std::string> items;
+    auto join = [](const std::vector<std::string>& v) {
+      std::string out;
+      for (const auto& x : v) out += (out.empty() ? "" : ", ") + x;
+      return out;
+    };
+    if (!component_uses_.empty())
+      items.push_back("COMPONENT: junction handling between surfaces of one component is not "
+                      "applied yet (surfaces " + join(component_uses_) + ")");
+    if (!skipped_bodies_.empty())
+      items.push_back("BODY skipped: slender bodies are not supported yet (bodies " +
+                      join(skipped_bodies_) + ")");
+    if (!cdcl_without_cdmin_.empty()) {
+      std::vector<std::string> l;
+      for (int n : cdcl_without_cdmin_) l.push_back(std::to_string(n));
+      items.push_back("CDCL with CD = 0 at the minimum-drag point gives no profile drag, as in "
+                      "AVL (lines " + join(l) + ")");
+    }
+    if (items.empty()) return;
+    std::string w = file_ + ": read but not honoured: ";
+    for (std::size_t i = 0; i < items.size(); ++i) w += (i ? "; " : "") + items[i];
+    g_.warnings.push_back(w);
   }
 
   int last_line_no() const { return lines_.empty() ? 0 : lines_.back().no; }
@@ -269,7 +307,7 @@ class Parser {
     if (k == "BODY") return body(kl);
     if (k == "BFIL" || k == "BSEC") {
       if (!opt_.skip_bodies)
-        fail(kl.no, upper(tok0), "no body input (slender bodies are not supported yet)",
+        fail(kl.no, upper(tok0), std::string("no body input (") + kBodiesNotSupported + ")",
              quote(kl.text));
       fail(kl.no, upper(tok0), "to follow a BODY", "no BODY before it");
     }
@@ -278,6 +316,8 @@ class Parser {
       const Line& d = data_line(kl.no, "COMPONENT Lcomp", "the line 'Lcomp'");
       const double v = numbers(d, "COMPONENT", {"Lcomp"}, 1)[0];
       surf_.component = as_int(v, d, "COMPONENT Lcomp");
+      if (!seen_.count("COMPONENT"))
+        component_uses_.push_back(quote(surf_.name) + " (line " + std::to_string(kl.no) + ")");
       repeated(kl, "COMPONENT");
       return;
     }
@@ -327,32 +367,53 @@ class Parser {
     if (k == "AFIL") return afile(kl);
     if (k == "CONT") return control(kl);
     if (k == "CLAF") {
-      need_section(kl, "CLAF");
+      AvlSection& s = need_section(kl, "CLAF");
       const Line& d = data_line(kl.no, "CLAF CLaf", "the line 'CLaf'");
       const double v = numbers(d, "CLAF", {"CLaf"}, 1)[0];
-      warn(kl.no, "CLAF " + num(v) +
-                      " ignored: thickness lift-slope correction ignored (linear theory "
-                      "uses the thin-section lift slope)");
+      // AVL (ainput.f, CLAF) replaces a value outside 0..2 with 1 and says so; flexstab
+      // refuses it, so that a mistyped factor cannot change the model silently.
+      if (!(v > 0.0 && v < 2.0)) fail(d.no, "CLAF CLaf", "0 < CLaf < 2 (AVL's range)", num(v));
+      s.claf = v;
       return;
     }
-    if (k == "CDCL") {
-      need_section(kl, "CDCL");
-      const Line& d = data_line(kl.no, "CDCL CL1", "the line 'CL1 CD1 CL2 CD2 CL3 CD3'");
-      numbers(d, "CDCL", {"CL1", "CD1", "CL2", "CD2", "CL3", "CD3"}, 6);
-      warn(kl.no, "CDCL ignored: profile drag polar is not part of linear theory");
-      return;
-    }
+    if (k == "CDCL") return cdcl(kl);
     if (k == "DESI") {
-      need_section(kl, "DESIGN");
+      AvlSection& s = need_section(kl, "DESIGN");
       const Line& d = data_line(kl.no, "DESIGN DName", "the line 'DName Wdes'");
       const auto t = tokens(d.text);
       if (t.empty()) fail(d.no, "DESIGN DName", "a design variable name", quote(d.text));
-      if (t.size() >= 2) numbers(d, "DESIGN", {"Wdes"}, 1, 1);
-      warn(kl.no, "DESIGN " + quote(t[0]) +
-                      " ignored: design-variable incidence perturbations are not supported");
+      double x = 0;
+      if (parse_number(t[0], x))
+        fail(d.no, "DESIGN DName", "a design variable name first", quote(t[0]));
+      AvlDesign des;
+      des.name = t[0];
+      des.line = kl.no;
+      if (t.size() >= 2) des.weight = numbers(d, "DESIGN", {"Wdes"}, 1, 1)[0];
+      s.designs.push_back(std::move(des));
       return;
     }
     fail(kl.no, "keyword", std::string("one of ") + kKnownKeywords, quote(tok0));
+  }
+
+  /// CDCL: a section's polar, or, before the surface's first SECTION, the default of its
+  /// sections (AVL ainput.f: CLCDSRF, copied to each new section). The three points are
+  /// sorted by CL as AVL sorts them.
+  void cdcl(const Line& kl) {
+    need_surface(kl);
+    const Line& d = data_line(kl.no, "CDCL CL1", "the line 'CL1 CD1 CL2 CD2 CL3 CD3'");
+    const auto v = numbers(d, "CDCL", {"CL1", "CD1", "CL2", "CD2", "CL3", "CD3"}, 6);
+    std::array<std::pair<double, double>, 3> pt{{{v[0], v[1]}, {v[2], v[3]}, {v[4], v[5]}}};
+    std::sort(pt.begin(), pt.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // cdcl.f gives no drag at all for a polar whose CL values are not distinct.
+    if (!(pt[0].first < pt[1].first && pt[1].first < pt[2].first))
+      fail(d.no, "CDCL CL1", "three different CL values (CL1, CL2, CL3)", quote(d.text));
+    ProfilePolar p;
+    p.v = {pt[0].first, pt[0].second, pt[1].first, pt[1].second, pt[2].first, pt[2].second};
+    if (p.empty()) cdcl_without_cdmin_.push_back(kl.no);
+    if (surf_.sections.empty())
+      surface_cdcl_ = p;
+    else
+      surf_.sections.back().cdcl = p;
   }
 
   void need_surface(const Line& kl) const {
@@ -379,6 +440,7 @@ class Parser {
     scale_ = {1, 1, 1};
     translate_ = {0, 0, 0};
     angle_ = 0.0;
+    surface_cdcl_ = ProfilePolar{};
     seen_.clear();
     surf_.line = kl.no;
     surf_.name = data_line(kl.no, "SURFACE name", "the surface name line").text;
@@ -410,7 +472,9 @@ class Parser {
       fail(d.no, "SECTION Sspace", "Nspan and Sspace together (or neither)", quote(d.text));
     s.xle = {v[0], v[1], v[2]};
     s.chord = v[3];
-    if (!(s.chord > 0)) fail(d.no, "SECTION Chord", "Chord > 0", num(s.chord));
+    // A zero chord is a pointed tip (or apex); AVL accepts it.
+    if (!(s.chord >= 0)) fail(d.no, "SECTION Chord", "Chord >= 0", num(s.chord));
+    s.cdcl = surface_cdcl_;
     s.ainc_deg = v[4];
     if (v.size() == 7) {
       s.nspan = as_int(v[5], d, "SECTION Nspan");
@@ -529,7 +593,7 @@ class Parser {
   // ---------------------------------------------------------------------------
   void body(const Line& kl) {
     if (!opt_.skip_bodies)
-      fail(kl.no, "BODY", "lifting surfaces only (slender bodies are not supported yet)",
+      fail(kl.no, "BODY", std::string("lifting surfaces only (") + kBodiesNotSupported + ")",
            quote(kl.text));
     finish_surface();
     const std::string name = data_line(kl.no, "BODY name", "the body name line").text;
@@ -549,7 +613,7 @@ class Parser {
            "next SURFACE or BODY",
            quote(first_token(l)));
     }
-    warn(kl.no, "BODY " + quote(name) + " skipped: slender bodies are not supported yet");
+    skipped_bodies_.push_back(quote(name) + " (line " + std::to_string(kl.no) + ")");
   }
 
   // ---------------------------------------------------------------------------
@@ -559,6 +623,12 @@ class Parser {
     if (surf_.sections.size() < 2)
       fail(surf_.line, "SURFACE " + quote(surf_.name), "at least 2 SECTIONs",
            std::to_string(surf_.sections.size()));
+    for (std::size_t i = 0; i + 1 < surf_.sections.size(); ++i) {
+      const AvlSection& b = surf_.sections[i + 1];
+      if (surf_.sections[i].chord == 0.0 && b.chord == 0.0)
+        fail(b.line, "SECTION Chord",
+             "Chord > 0 here or on the previous SECTION (two zero chords enclose no area)", "0");
+    }
     if (surf_.nspan == 0) {
       for (std::size_t i = 0; i + 1 < surf_.sections.size(); ++i) {
         const AvlSection& s = surf_.sections[i];
