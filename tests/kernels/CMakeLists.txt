@@ -1,3 +1,4 @@
 flexstab_add_test(test_subsonic_panel SOURCES test_subsonic_panel.cpp)
 flexstab_add_test(test_supersonic_panel SOURCES test_supersonic_panel.cpp)
 flexstab_add_test(test_normalwash_tile SOURCES test_normalwash_tile.cpp)
+flexstab_add_test(test_section_2d SOURCES test_section_2d.cpp)

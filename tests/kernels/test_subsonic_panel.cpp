@@ -538,7 +538,10 @@ TEST(SubsonicPanel, NormalVelocityContinuousAndTangentialJumpsByDoubletGradient)
 // trailing-edge extensions, in and just off the plane, must give finite values (the log
 // terms are capped at ~ln(1e20), line-vortex values on the line itself are 0).
 TEST(SubsonicPanel, FiniteAtCornersEdgesAndSideEdgeExtensions) {
-  for (const auto& shape : kShapes) {
+  std::vector<NamedPanel> shapes = kShapes;  // and two triangles (a side-edge chord 0)
+  shapes.push_back({"triangle_b", {0.0, 0.0, 0.0, 1.0, 0.9, 1.0, 0.0, 0.0}});
+  shapes.push_back({"triangle_a", {0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0, 1.2}});
+  for (const auto& shape : shapes) {
     for (double mach : {0.0, 0.6}) {
       // Arrange
       const PanelSpec& p = shape.panel;
@@ -619,3 +622,63 @@ TEST(SubsonicPanel, RejectsMachOutsideSubsonicRange) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Triangles: one side-edge chord 0 (a strip ending at an AVL section with chord 0).
+// ---------------------------------------------------------------------------------------
+namespace {
+const std::vector<NamedPanel> kTriangles{
+    {"tip_b_pointed", {0.0, 0.0, 0.0, 1.0, 0.9, 1.0, 0.0, 0.0}},
+    {"apex_a_pointed", {0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0, 1.2}},
+    {"highly_swept_tip", {0.0, 0.0, 0.0, 0.6, 3.0, 0.6, 0.0, 0.0}},
+    {"dihedral_tip", {0.0, 0.0, 0.0, 1.0, 0.6, 0.8660254037844386, 0.5, 0.0}}};
+
+// The AIC's control point of a panel: midspan, fraction f of the midspan chord.
+Vec control_point(const PanelSpec& p, double f) {
+  return {0.5 * (p.xa + p.xb) + f * 0.5 * (p.ca + p.cb), 0.5 * (p.ya + p.yb), 0.5 * (p.za + p.zb)};
+}
+}  // namespace
+
+// Source: the horseshoe-lattice reference off the plane (tolerance as for the other shapes,
+// 5e-6 of the peak); at the control point (in the plane, where the lattice does not
+// converge): the limit of a vanishing chord (the same triangle with the zero chord replaced
+// by 1e-10 of the other; the influence is continuous in the chord: change ~1e-10) and the
+// continuity of the normal velocity through the sheet (w at zeta = +-1e-7 panel sizes;
+// change O(1e-7)); the AIC path normalwash_tile against n . velocity_tile there (rounding).
+TEST(SubsonicTriangle, ZeroChordSideEdgeMatchesReferenceAndIsFiniteAtTheControlPoint) {
+  for (const auto& shape : kTriangles) {
+    for (double mach : {0.0, 0.6}) {
+      const PanelSpec& p = shape.panel;
+      // Off the plane.
+      const auto pts = cloud_around(p, 40, 0.3, 4242);
+      const Field fast = evaluate(Kernel::Fast, p, pts, mach);
+      const Field ref = evaluate(Kernel::Reference, p, pts, mach);
+      EXPECT_LE(max_abs_diff(fast, ref) / max_abs(ref), 5e-6) << shape.name << " M=" << mach;
+      // At the control points f = 0.85 and 0.95.
+      PanelSpec nearly = p;
+      (p.ca == 0.0 ? nearly.ca : nearly.cb) = 1e-10 * std::max(p.ca, p.cb);
+      const Frame fr = frame_of(p);
+      for (double f : {0.85, 0.95}) {
+        const Vec cp = control_point(p, f);
+        const Vec v0 = fast_at(p, cp, mach);
+        for (double c : v0) ASSERT_TRUE(std::isfinite(c)) << shape.name;
+        const Vec vn = fast_at(nearly, cp, mach);
+        const Vec l0 = to_local(fr, v0), ln = to_local(fr, vn);
+        EXPECT_NEAR(l0[2], ln[2], 1e-9) << shape.name << " M=" << mach;
+        EXPECT_LT(l0[2], 0.0) << shape.name;  // a loaded panel's own downwash
+        const double h = 1e-7 * std::max(p.ca, p.cb);
+        for (double z : {h, -h}) {
+          const Vec off{cp[0] + z * fr.n[0], cp[1] + z * fr.n[1], cp[2] + z * fr.n[2]};
+          EXPECT_NEAR(to_local(fr, fast_at(p, off, mach))[2], l0[2], 1e-5) << shape.name << " M=" << mach;
+        }
+        const PanelSet one({p});
+        const double px = cp[0], py = cp[1], pz = cp[2];
+        const double nx = fr.n[0], ny = fr.n[1], nz = fr.n[2];
+        double tile = NAN;
+        flexstab::kernels::normalwash_tile_subsonic(one.view(), {1, &px, &py, &pz}, {1, &nx, &ny, &nz}, mach,
+                                                    {0, 1, 0, 1}, &tile, 1);
+        EXPECT_NEAR(tile, l0[2], 1e-13) << shape.name << " M=" << mach;
+      }
+    }
+  }
+}

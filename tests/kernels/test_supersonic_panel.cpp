@@ -570,6 +570,8 @@ TEST(SupersonicSingular, CornersEdgesAndCornerMachLinesGiveFiniteValues) {
     panels.add(0.0, 0.0, 0.0, 1.0, 2.0 * B, 1.0, 0.0, 0.3);      // subsonic LE, subsonic TE
     panels.add(0.0, 0.0, 0.0, 1.0, B, 1.0, 0.0, 1.0);            // exactly sonic LE and TE
     panels.add(0.0, 0.0, 0.0, 1.0, 0.3, 0.6, 0.8, 0.5);          // dihedral
+    panels.add(0.0, 0.0, 0.0, 1.0, 0.9, 1.0, 0.0, 0.0);          // triangle: chord 0 at side b
+    panels.add(0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0, 1.2);         // triangle: chord 0 at side a
     PointSet pts;
     for (std::size_t j = 0; j < panels.xa.size(); ++j) {
       const double xa = panels.xa[j], xb = panels.xb[j], ya = panels.ya[j], yb = panels.yb[j];
@@ -821,4 +823,64 @@ TEST(SupersonicTile, ResultIsBitIdenticalForOneAndSeveralThreads) {
   EXPECT_TRUE(one.u == three.u);
   EXPECT_TRUE(one.v == three.v);
   EXPECT_TRUE(one.w == three.w);
+}
+
+// ---------------------------------------------------------------------------------------
+// Triangles: one side-edge chord 0 (a strip ending at a pointed tip or apex of an AVL
+// section with chord 0). The leading and trailing edges meet at that corner.
+// ---------------------------------------------------------------------------------------
+namespace {
+// Side a or side b pointed; supersonic and subsonic leading edges; dihedral.
+const Shape kTriangles[] = {
+    {"tip-b-pointed", 0.0, 0.0, 0.0, 1.0, 0.9, 1.0, 0.0, 0.0},
+    {"apex-a-pointed", 0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0, 1.2},
+    {"tip-b-pointed-subsonic-le", 0.0, 0.0, 0.0, 1.0, 3.0, 1.0, 0.0, 0.0},
+    {"dihedral-tip", 0.0, 0.0, 0.0, 1.0, 0.6, 0.8660254037844386, 0.5, 0.0},
+};
+
+// The AIC's control point of a panel: midspan, at fraction f of the midspan chord
+// (geometry/panel_set.cpp), with the panel's own normal.
+void control_point(const Shape& s, double f, PointSet& pts, std::vector<double>& n) {
+  const double L = std::hypot(s.yb - s.ya, s.zb - s.za);
+  pts.add(0.5 * (s.xa + s.xb) + f * 0.5 * (s.ca + s.cb), 0.5 * (s.ya + s.yb), 0.5 * (s.za + s.zb));
+  n = {0.0, -(s.zb - s.za) / L, (s.yb - s.ya) / L};
+}
+}  // namespace
+
+// Source: the quadrature reference (independent of the closed forms), as for the other
+// shapes, at off-plane and in-plane points and at the control points f = 0.85, 0.95; the
+// AIC path (normalwash_tile) against n . (u, v, w) of the reference there. Tolerance 1e-10
+// as above (rounding of the closed forms and the quadrature).
+TEST(SupersonicTriangle, ZeroChordSideEdgeMatchesQuadratureAndIsFiniteAtTheControlPoint) {
+  for (double mach : kMachs) {
+    const double B = beta_of(mach);
+    unsigned seed = 500;
+    for (const Shape& s : kTriangles) {
+      PanelSet panel;
+      panel.add(s.xa, s.ya, s.za, s.ca, s.xb, s.yb, s.zb, s.cb);
+      PointSet pts = cloud(s, B, seed++, 40);
+      std::vector<double> n;
+      for (double f : {0.85, 0.95}) control_point(s, f, pts, n);
+      const Field fast = evaluate(kFast, panel, pts, mach);
+      const Field ref = evaluate(kRef, panel, pts, mach);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(fast.U(i)) && std::isfinite(fast.Vv(i)) && std::isfinite(fast.W(i)))
+            << s.name << " M=" << mach << " i=" << i;
+        const double tol = 1e-10 * (1.0 + std::fabs(ref.U(i)) + std::fabs(ref.Vv(i)) + std::fabs(ref.W(i)));
+        EXPECT_NEAR(fast.U(i), ref.U(i), tol) << s.name << " M=" << mach << " i=" << i;
+        EXPECT_NEAR(fast.Vv(i), ref.Vv(i), tol) << s.name << " M=" << mach << " i=" << i;
+        EXPECT_NEAR(fast.W(i), ref.W(i), tol) << s.name << " M=" << mach << " i=" << i;
+      }
+      // The AIC entry at the two control points (the last two points).
+      const std::size_t m = pts.size();
+      std::vector<double> nx(m, n[0]), ny(m, n[1]), nz(m, n[2]), tile(m, NAN);
+      fk::normalwash_tile_supersonic(panel.view(), pts.view(), fk::Normals{m, nx.data(), ny.data(), nz.data()},
+                                     mach, fk::Block{0, m, 0, 1}, tile.data(), m);
+      for (std::size_t i = m - 2; i < m; ++i) {
+        const double expect = n[1] * ref.Vv(i) + n[2] * ref.W(i);
+        EXPECT_NEAR(tile[i], expect, 1e-10 * (1.0 + std::fabs(expect))) << s.name << " M=" << mach;
+        EXPECT_LT(tile[i], 0.0) << s.name << " M=" << mach;  // a loaded panel's own downwash
+      }
+    }
+  }
 }
