@@ -57,8 +57,9 @@ inline config::AvlGeometry delta_wing(double aspect, int nchord, int nspan_half,
   s.nchord = nchord;
   s.cspace = cspace;
   s.yduplicate = true;
-  // The tip chord cannot be zero; a tiny tip chord closes the planform.
-  s.sections = {section(0, 0, 0, 1.0, nspan_half, sspace), section(1.0 - 1e-9, 0.5 * span, 0, 1e-9)};
+  // A pointed tip: chord 0 at the tip section (AVL accepts it; the tip strip's panels are
+  // triangles).
+  s.sections = {section(0, 0, 0, 1.0, nspan_half, sspace), section(1.0, 0.5 * span, 0, 0.0)};
   g.surfaces.push_back(s);
   return g;
 }

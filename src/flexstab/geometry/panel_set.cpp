@@ -138,19 +138,42 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, bo
   Surface surf;
   surf.name = duplicate ? s.name + " (YDUP)" : s.name;
   surf.noload = s.noload;
+  surf.nowake = s.nowake;
+  surf.noalbe = s.noalbe;
   surf.is_duplicate = duplicate;
   surf.first_strip = static_cast<int>(ps.strips.size());
   Builder b{ps, opt.cp_chord_fraction};
   const int surface_index = static_cast<int>(ps.surfaces.size());
 
+  // Section incidence with the DESIGN variables' increments (AVL: GAING x DELDES degrees).
+  auto incidence = [&](const config::AvlSection& sec) {
+    double deg = sec.ainc_deg;
+    for (const auto& d : sec.designs) {
+      const auto it = opt.design_deg.find(d.name);
+      if (it != opt.design_deg.end()) deg += d.weight * it->second;
+    }
+    return deg * kDeg;
+  };
+
   for (std::size_t k = 0; k + 1 < s.sections.size(); ++k) {
     const auto& A = s.sections[k];
     const auto& B = s.sections[k + 1];
     const Vec leA = vec(A.xle), leB = vec(B.xle);
+    // Chord-line vectors c (cos a, sin a) of the two sections: AVL lofts the leading and
+    // trailing edges linearly between sections, so the chord line of a strip is the linear
+    // interpolation of these (amake.f, MAKESURF: "incidence angle is set by ATAN of chord
+    // projections, not by linear interpolation of AINC").
+    const double aA = incidence(A), aB = incidence(B);
+    const double chcosA = A.chord * std::cos(aA), chsinA = A.chord * std::sin(aA);
+    const double chcosB = B.chord * std::cos(aB), chsinB = B.chord * std::sin(aB);
     if (std::hypot(leB.y() - leA.y(), leB.z() - leA.z()) <= 1e-12 * std::max(1.0, A.chord))
       throw InputError(g.file, B.line, "SECTION Yle/Zle",
                        "a section apart from the previous one in the y-z plane",
                        fmt::format("both at y = {}, z = {}", leA.y(), leA.z()));
+    if (!(A.chord >= 0.0 && B.chord >= 0.0) || (A.chord == 0.0 && B.chord == 0.0))
+      throw InputError(g.file, B.line, "SECTION Chord",
+                       "chords >= 0, not both 0 on neighbouring sections",
+                       fmt::format("{} and {}", A.chord, B.chord));
     // Controls spanning this interval: declared on both bounding sections (AVL rule).
     std::vector<std::pair<std::size_t, SectionControl>> ctl;  // control index, data at A, B
     std::vector<SectionControl> ctlB;
@@ -188,7 +211,15 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, bo
       Vec ea = place(la0), eb = place(la1);
       double cea = c0, ceb = c1;
       if (duplicate) { std::swap(ea, eb); std::swap(cea, ceb); }
-      const double ainc = (A.ainc_deg + tm * (B.ainc_deg - A.ainc_deg)) * kDeg;
+      // AVL's strip quantities at the control-point station (amake.f, MAKESURF, FC = tm):
+      // the strip chord is the interpolated chord (CHORDC), not the length of the lofted
+      // chord line; the incidence is the lofted chord line's (AINC); camber slope and CLAF
+      // are chord-weighted, (1 - t) (cA/c) x_A + t (cB/c) x_B, i.e. the camber heights are
+      // lofted with the chord line (SLOPEC, CLAFC); the CDCL polar is interpolated plainly
+      // (CLCD).
+      const double cm = A.chord + tm * (B.chord - A.chord);
+      const double ainc = std::atan2(chsinA + tm * (chsinB - chsinA), chcosA + tm * (chcosB - chcosA));
+      const double wA = (1.0 - tm) * A.chord / cm, wB = tm * B.chord / cm;
       Strip st;
       st.surface = surface_index;
       st.first_panel = static_cast<int>(ps.size());
@@ -197,6 +228,10 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, bo
       st.chord = 0.5 * (cea + ceb);
       st.width = std::hypot(eb.y() - ea.y(), eb.z() - ea.z());
       st.span_axis = Vec(0, eb.y() - ea.y(), eb.z() - ea.z()) / st.width;
+      st.incidence = ainc;
+      // Equal factors stay exact (wA + wB = 1 only to rounding): CLAF 1 leaves the AIC as is.
+      st.claf = A.claf == B.claf ? A.claf : wA * A.claf + wB * B.claf;
+      st.polar = config::ProfilePolar::blend(A.cdcl, B.cdcl, tm);
       const int strip_index = static_cast<int>(ps.strips.size());
       const Vec n(0, -st.span_axis.z(), st.span_axis.y());
       // Each panel's leading edge is computed as the previous panel's x + chord, so that
@@ -206,7 +241,7 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, bo
       for (int i = 0; i < nchord; ++i) {
         const double s0 = cnodes[i], s1 = cnodes[i + 1];
         const double xc = s0 + opt.cp_chord_fraction * (s1 - s0);  // CP chord fraction
-        const double slope = (1.0 - tm) * A.camber.slope(xc) + tm * B.camber.slope(xc);
+        const double slope = wA * A.camber.slope(xc) + wB * B.camber.slope(xc);
         const double theta = ainc - std::atan(slope);
         const Vec neff = tilt(n, st.span_axis, theta);
         const int p = static_cast<int>(ps.size());
@@ -257,9 +292,13 @@ void find_mirrors(PanelSet& ps) {
     auto it = by_corner.find(key(ps.xb[i], -ps.yb[i], ps.zb[i]));
     if (it == by_corner.end()) continue;
     for (int j : it->second) {
+      // The halves must also have the same AIC rows (NOWAKE, CLAF) to be solved as a pair.
+      const Strip& si = ps.strips[ps.strip[i]];
+      const Strip& sj = ps.strips[ps.strip[j]];
       const bool match = std::abs(ps.xb[j] - ps.xa[i]) < tol && std::abs(ps.yb[j] + ps.ya[i]) < tol &&
                          std::abs(ps.zb[j] - ps.za[i]) < tol && std::abs(ps.ca[j] - ps.cb[i]) < tol &&
-                         std::abs(ps.cb[j] - ps.ca[i]) < tol;
+                         std::abs(ps.cb[j] - ps.ca[i]) < tol && si.claf == sj.claf &&
+                         ps.surfaces[si.surface].nowake == ps.surfaces[sj.surface].nowake;
       if (match) { ps.mirror[i] = j; break; }
     }
   }
@@ -292,6 +331,15 @@ PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) 
   if (g.izsym != 0)
     throw InputError(g.file, 0, "iZsym", "0 (ground-effect images are not supported yet)",
                      fmt::format("{}", g.izsym));
+  for (const auto& [name, value] : opt.design_deg) {
+    bool declared = false;
+    for (const auto& s : g.surfaces)
+      for (const auto& sec : s.sections)
+        for (const auto& d : sec.designs) declared = declared || d.name == name;
+    if (!declared)
+      throw InputError(g.file, 0, "design variable '" + name + "'",
+                       "the name of a DESIGN declared in the geometry", fmt::format("{} deg for an undeclared name", value));
+  }
   PanelSet ps;
   ps.cp_chord_fraction = opt.cp_chord_fraction;
   for (const auto& s : g.surfaces) {

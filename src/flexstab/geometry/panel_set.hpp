@@ -7,9 +7,11 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "flexstab/config/profile_drag.hpp"
 #include "kernels/panel_influence.hpp"
 
 namespace flexstab::config {
@@ -26,6 +28,13 @@ struct Strip {
   double chord = 0;           ///< midspan chord
   double width = 0;           ///< length of the strip in the y-z plane
   Eigen::Vector3d span_axis;  ///< unit vector from side edge a to side edge b (x = 0)
+  double incidence = 0;       ///< lofted chord-line incidence at midspan, radians (AVL AINC)
+  /// CLAF at midspan, chord-weighted between the sections as AVL interpolates it (amake.f):
+  /// the strip's 2-D lift slope is claf x 2 pi (subsonic) or claf x 4 / B (supersonic).
+  double claf = 1.0;
+  /// Profile-drag polar at midspan (AVL CLCD of the strip; empty: no profile drag). Use it
+  /// with config::profile_cd.
+  config::ProfilePolar polar;
 };
 
 /// A panel lying on a control surface: its gain and hinge axis (unit, in geometry axes).
@@ -38,6 +47,12 @@ struct ControlLink {
 struct Surface {
   std::string name;
   bool noload = false;
+  /// AVL NOWAKE: sheds no wake; each strip's trailing-edge equation is replaced by zero net
+  /// circulation of the strip (aero/aic_system.hpp).
+  bool nowake = false;
+  /// AVL NOALBE: flow tangency not affected by the free-stream direction and rotation (nor
+  /// by control or elastic rotations in it); aero/boundary_conditions.hpp.
+  bool noalbe = false;
   int first_strip = 0, strip_count = 0;
   bool is_duplicate = false;  ///< built by YDUPLICATE
 };
@@ -77,6 +92,11 @@ struct PanelSet {
 struct PanelingOptions {
   double cp_chord_fraction = 0.85;  ///< control point position in each panel's chord
   double refine = 1.0;              ///< multiply every Nchord and Nspan (convergence studies)
+  /// Values of AVL DESIGN variables, degrees, by name: every section that declares the
+  /// variable (DESIGN name weight) gets weight x value added to its incidence before the
+  /// chord lines are lofted. Absent names are 0 (the geometry as written); a name that no
+  /// section declares is an InputError.
+  std::map<std::string, double> design_deg;
 };
 
 /// Build the panel set of an AVL geometry. Throws InputError for geometry that cannot be
