@@ -8,6 +8,7 @@
 #include "flexstab/core/error.hpp"
 #include "flexstab/parallel/memory_estimate.hpp"
 #include "kernels/panel_influence.hpp"
+#include "kernels/section_2d.hpp"
 
 namespace flexstab::aero {
 
@@ -32,13 +33,16 @@ struct SystemLayout {
   std::vector<double> px, py, pz, nx, ny, nz;
   ColumnPanels primary, partner;
   std::vector<double> weight;
+  std::vector<int> row_panel, col_panel;  ///< panel of each row / column (primary)
   bool paired = false;
 
   void add_row(const geometry::PanelSet& ps, int i) {
     px.push_back(ps.cpx[i]); py.push_back(ps.cpy[i]); pz.push_back(ps.cpz[i]);
     nx.push_back(ps.nx[i]); ny.push_back(ps.ny[i]); nz.push_back(ps.nz[i]);
+    row_panel.push_back(i);
   }
   void add_column(const geometry::PanelSet& ps, int j, int mirror, double w) {
+    col_panel.push_back(j);
     primary.add(ps, j);
     partner.add(ps, mirror >= 0 ? mirror : j);
     weight.push_back(mirror >= 0 ? w : 0.0);
@@ -53,11 +57,22 @@ struct SystemLayout {
 /// normalwash, n . (v + w v2) = n . v + w n . v2. Must not throw (a rank that stopped would
 /// leave the others waiting in the next collective); non-finite values are caught by
 /// all_finite() after.
+// The strip conditions (NOWAKE, CLAF) are applied to the finished tile: they depend on the
+// row's panel and the column's primary panel only (a mirror partner lies in another strip).
 parallel::DistMatrix::TileGenerator normalwash_generator(const SystemLayout& s, double mach, int block,
-                                                         std::vector<double>& scratch) {
+                                                         std::vector<double>& scratch,
+                                                         const StripConditions& cond) {
   scratch.assign(s.paired ? static_cast<std::size_t>(block) * block : 0, 0.0);
-  return [&s, mach, &scratch](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
-                              double* tile, std::size_t ld) {
+  return [&s, mach, &scratch, &cond](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
+                                     double* tile, std::size_t ld) {
+    const auto conditions = [&] {
+      if (cond.empty()) return;
+      for (std::size_t j = j0; j < j1; ++j)
+        for (std::size_t i = i0; i < i1; ++i) {
+          double& t = tile[(i - i0) + (j - j0) * ld];
+          t = cond.entry(s.row_panel[i], s.col_panel[j], t);
+        }
+    };
     const std::size_t m = i1 - i0;
     double* t2 = scratch.data();
     const kernels::Points pts{s.size(), s.px.data(), s.py.data(), s.pz.data()};
@@ -71,21 +86,66 @@ parallel::DistMatrix::TileGenerator normalwash_generator(const SystemLayout& s, 
         for (std::size_t i = i0; i < i1; ++i) tile[(i - i0) + (j - j0) * ld] = std::numeric_limits<double>::quiet_NaN();
       return;
     }
-    if (!s.paired) return;
-    for (std::size_t j = j0; j < j1; ++j) {
-      const double wj = s.weight[j];
-      if (wj == 0.0) continue;
-      for (std::size_t i = i0; i < i1; ++i) tile[(i - i0) + (j - j0) * ld] += wj * t2[(i - i0) + (j - j0) * m];
+    if (s.paired) {
+      for (std::size_t j = j0; j < j1; ++j) {
+        const double wj = s.weight[j];
+        if (wj == 0.0) continue;
+        for (std::size_t i = i0; i < i1; ++i) tile[(i - i0) + (j - j0) * ld] += wj * t2[(i - i0) + (j - j0) * m];
+      }
     }
+    conditions();
   };
 }
 
 }  // namespace
 
+StripConditions::StripConditions(const geometry::PanelSet& ps, double mach) : ps_(ps) {
+  const std::size_t n = ps.size(), ns = ps.strips.size();
+  circulation_row_.assign(n, 0);
+  scale_.assign(ns, 0.0);
+  a2d_.resize(ns);
+  for (std::size_t k = 0; k < ns; ++k) {
+    const geometry::Strip& st = ps.strips[k];
+    if (st.panel_count < 1) continue;
+    if (ps.surfaces[static_cast<std::size_t>(st.surface)].nowake) {
+      circulation_row_[static_cast<std::size_t>(st.first_panel + st.panel_count - 1)] = 1;
+      empty_ = false;
+    }
+    if (st.claf == 1.0) continue;
+    scale_[k] = 1.0 / st.claf - 1.0;
+    empty_ = false;
+    // The strip's section at midspan: each panel's midspan leading edge and chord, and its
+    // control point (the panel's midspan station, panel_set.cpp).
+    const std::size_t m = static_cast<std::size_t>(st.panel_count);
+    std::vector<double> x1(m), c(m), xc(m);
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t p = static_cast<std::size_t>(st.first_panel) + q;
+      x1[q] = 0.5 * (ps.xa[p] + ps.xb[p]);
+      c[q] = 0.5 * (ps.ca[p] + ps.cb[p]);
+      xc[q] = ps.cpx[p];
+    }
+    a2d_[k].assign(m * m, 0.0);
+    kernels::normalwash_2d_tile(m, xc.data(), m, x1.data(), c.data(), mach, a2d_[k].data(), m);
+  }
+}
+
+double StripConditions::entry(int i, int j, double kernel) const {
+  const int si = ps_.strip[static_cast<std::size_t>(i)];
+  const bool same = ps_.strip[static_cast<std::size_t>(j)] == si;
+  const geometry::Strip& st = ps_.strips[static_cast<std::size_t>(si)];
+  if (circulation_row_[static_cast<std::size_t>(i)])
+    return same ? 0.5 * (ps_.ca[static_cast<std::size_t>(j)] + ps_.cb[static_cast<std::size_t>(j)]) / st.chord : 0.0;
+  const double scale = scale_[static_cast<std::size_t>(si)];
+  if (scale == 0.0 || !same) return kernel;
+  const std::size_t m = static_cast<std::size_t>(st.panel_count);
+  const std::size_t qi = static_cast<std::size_t>(i - st.first_panel), qj = static_cast<std::size_t>(j - st.first_panel);
+  return kernel + scale * a2d_[static_cast<std::size_t>(si)][qi + qj * m];
+}
+
 AicSystem::~AicSystem() = default;
 
 AicSystem::AicSystem(const geometry::PanelSet& ps, double mach, const AicOptions& opt)
-    : ps_(ps), mach_(mach) {
+    : ps_(ps), mach_(mach), conditions_(ps, mach) {
   if (!parallel::MpiSession::initialized())
     throw std::logic_error("AicSystem needs MPI: create a parallel::MpiSession first");
   comm_ = std::make_unique<parallel::Communicator>(
@@ -126,7 +186,7 @@ AicSystem::AicSystem(const geometry::PanelSet& ps, double mach, const AicOptions
     if (l.size() == 0) return nullptr;  // e.g. no symmetric part: every panel lies in y = 0
     const double t0 = MPI_Wtime();
     parallel::DistMatrix a(*grid_, static_cast<int>(l.size()), static_cast<int>(l.size()), nb);
-    a.fill_tiles(normalwash_generator(l, mach, nb, scratch));
+    a.fill_tiles(normalwash_generator(l, mach, nb, scratch, conditions_));
     const double t1 = MPI_Wtime();
     if (!a.all_finite())
       throw AnalysisError(fmt::format(
@@ -153,9 +213,17 @@ std::vector<std::size_t> AicSystem::system_sizes() const {
   return {half_.size(), half_.size() + centre_.size()};
 }
 
-Eigen::MatrixXd AicSystem::solve(const Eigen::MatrixXd& rhs) const {
-  if (static_cast<std::size_t>(rhs.rows()) != ps_.size())
+Eigen::MatrixXd AicSystem::solve(const Eigen::MatrixXd& given) const {
+  if (static_cast<std::size_t>(given.rows()) != ps_.size())
     throw std::invalid_argument("AicSystem::solve: right-hand side has the wrong number of rows");
+  // A NOWAKE strip's circulation condition has right-hand side 0 for every column.
+  Eigen::MatrixXd zeroed;
+  if (!conditions_.empty()) {
+    zeroed = given;
+    for (Eigen::Index i = 0; i < zeroed.rows(); ++i)
+      if (conditions_.circulation_row(static_cast<int>(i))) zeroed.row(i).setZero();
+  }
+  const Eigen::MatrixXd& rhs = conditions_.empty() ? given : zeroed;
   if (!use_symmetry_) return full_->solve(rhs);
   const Eigen::Index k = rhs.cols();
   const Eigen::Index h = static_cast<Eigen::Index>(half_.size());

@@ -19,7 +19,8 @@ struct Reference {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
-/// Unit right-hand sides, one column each, over every panel:
+/// Unit right-hand sides, one column each, over every panel (rows of a NOALBE surface's
+/// panels are 0 in every column, as in AVL):
 ///  columns 0-2: components of the unit wind vector w (geometry axes);
 ///  columns 3-5: components of Omega / V (geometry axes, 1/length);
 ///  then for each control c, three columns: its per-radian effect for each component of w.

@@ -31,13 +31,20 @@ void apply_incidence(geometry::PanelSet& ps, const AeroCorrections& c) {
   }
 }
 
-double aic_entry(const geometry::PanelSet& ps, double mach, int row, int col) {
+namespace {
+double kernel_entry(const geometry::PanelSet& ps, double mach, int row, int col) {
   const kernels::Panels p = ps.kernel_panels();
   const kernels::Points q = ps.control_points();
   double u = 0, v = 0, w = 0;
   const std::size_t i = static_cast<std::size_t>(row), j = static_cast<std::size_t>(col);
   kernels::velocity_tile(p, q, mach, {i, i + 1, j, j + 1}, {&u, &v, &w, 1});
   return ps.nx[i] * u + ps.ny[i] * v + ps.nz[i] * w;
+}
+}  // namespace
+
+double aic_entry(const geometry::PanelSet& ps, double mach, int row, int col) {
+  // As assembled: NOWAKE and CLAF rows included (StripConditions).
+  return StripConditions(ps, mach).entry(row, col, kernel_entry(ps, mach, row, col));
 }
 
 CorrectedSolver::CorrectedSolver(const AicSystem& aic, const geometry::PanelSet& ps, const AeroCorrections& c)
@@ -60,9 +67,15 @@ CorrectedSolver::CorrectedSolver(const AicSystem& aic, const geometry::PanelSet&
     if (e.row < 0 || e.row >= n || e.col < 0 || e.col >= n)
       throw InputError("corrections", 0, "aic entry", "panel indices 0.." + std::to_string(n - 1),
                        std::to_string(e.row) + ", " + std::to_string(e.col));
+    // The identity needs A^-1 U, and solve() zeroes a NOWAKE circulation row of U.
+    if (aic.strip_conditions().circulation_row(e.row))
+      throw InputError("corrections", 0, "aic entry",
+                       "a row that is not a NOWAKE strip's zero-circulation condition",
+                       "row " + std::to_string(e.row));
     rows_.push_back(e.row);
     cols_.push_back(e.col);
-    delta_(r) = e.replace ? e.value - aic_entry(ps, aic.mach(), e.row, e.col) : e.value;
+    const double entry = aic.strip_conditions().entry(e.row, e.col, kernel_entry(ps, aic.mach(), e.row, e.col));
+    delta_(r) = e.replace ? e.value - entry : e.value;
     U(e.row, r) = delta_(r);
   }
   AinvU_ = aic_.solve(U);
