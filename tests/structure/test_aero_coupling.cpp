@@ -180,3 +180,32 @@ TEST(AeroCoupling, PlateSplineLoadsConserveLiftAndItsMoments) {
   EXPECT_NEAR(resultant(4), My, 1e-10 * (std::abs(My) + std::abs(Fz)));
   EXPECT_NEAR(resultant(0), 0.0, 1e-12);
 }
+
+// AVL asetup.f (GDCALC): on a NOALBE surface the free stream does not enter the tangency, so
+// a rotation of its normals adds no incidence; the other rows are -(e x w) . theta, w = x.
+TEST(AeroCoupling, NoalbeSurfaceGetsNoElasticIncidence) {
+  auto g = support::rectangular_wing(4.0, 2, 2);
+  config::AvlSurface wall = g.surfaces[0];
+  wall.name = "wall";
+  wall.noalbe = true;
+  for (auto& s : wall.sections) s.xle[0] += 5.0;
+  g.surfaces.push_back(wall);
+  const auto ps = geometry::build_panels(g);
+  structure::AeroStructureCoupling c;
+  const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
+  c.rotation = Eigen::MatrixXd::Zero(3 * n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    c.rotation(3 * i + 1, 0) = 1.0;  // dof 0: rotation about y (pitch) everywhere
+    c.rotation(3 * i + 0, 1) = 0.5;  // dof 1: about x
+  }
+  const Eigen::MatrixXd B = c.incidence(ps);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (ps.surfaces[ps.strips[ps.strip[i]].surface].noalbe) {
+      EXPECT_EQ(B.row(i).norm(), 0.0);
+    } else {
+      // e = +z: e x w = (0, 0, 1) x (1, 0, 0) = (0, 1, 0); a unit pitch gives -1, roll 0.
+      EXPECT_NEAR(B(i, 0), -1.0, 1e-15);
+      EXPECT_NEAR(B(i, 1), 0.0, 1e-15);
+    }
+  }
+}

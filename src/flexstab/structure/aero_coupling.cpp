@@ -130,6 +130,12 @@ Eigen::MatrixXd AeroStructureCoupling::incidence(const geometry::PanelSet& ps) c
   Eigen::MatrixXd B(n, rotation.cols());
   const Vec3 w = Vec3::UnitX();
   for (Eigen::Index i = 0; i < n; ++i) {
+    // NOALBE surface: the free stream does not enter its tangency condition, so neither does
+    // the rotation of its normals (AVL asetup.f, GDCALC: VC = 0 where LVALBE is false).
+    if (ps.surfaces[ps.strips[ps.strip[i]].surface].noalbe) {
+      B.row(i).setZero();
+      continue;
+    }
     // -(w . (theta x e)) = -theta . (e x w)
     const Vec3 k = ps.effective_normal(i).cross(w);
     B.row(i) = -(k.transpose() * rotation.middleRows(3 * i, 3));
