@@ -249,3 +249,29 @@ TEST(AicClaf, EllipticWingFollowsLiftingLineWithSectionSlopeClafTimesTwoPi) {
     EXPECT_NEAR((cla / ref) / (lifting_line(claf) / lifting_line(1.0)), 1.0, 0.01) << "CLAF=" << claf;
   }
 }
+
+// Same geometry two ways: a NOWAKE, NOALBE, CLAF tail with YDUPLICATE, SCALE and TRANSLATE,
+// and the same tail with both halves written out by hand (x -> 2 x + 1, chords x 2). Every
+// coefficient and derivative agrees (1e-10 relative), subsonic and supersonic.
+TEST(AicStripConditions, YduplicateScaleAndTranslateEqualTheHalvesWrittenByHand) {
+  const std::string head = "WT\n0.0\n0 0 0.0\n6.0 1.0 6.0\n0.25 0.0 0.0\n"
+                           "SURFACE\nWing\n4 1.0 6 1.0\nYDUPLICATE\n0\nSECTION\n0 0 0 1 2.0\nSECTION\n0.2 3 0 0.7 0\n";
+  const std::string flags = "NOWAKE\nNOALBE\n";
+  const auto a = avl(head + "SURFACE\nTail\n3 0.0 3 0.0\n" + flags + "YDUPLICATE\n0\nSCALE\n2 1 1\nTRANSLATE\n1 0 0\n"
+                            "SECTION\n1 0 0.3 0.3 -1.0\nCLAF\n0.9\nSECTION\n1.1 1.2 0.3 0.2 -1.0\n");
+  const auto b = avl(head + "SURFACE\nTail\n3 0.0 3 0.0\n" + flags + "SECTION\n3 0 0.3 0.6 -1.0\nCLAF\n0.9\n"
+                            "SECTION\n3.2 1.2 0.3 0.4 -1.0\nSURFACE\nTail left\n3 0.0 3 0.0\n" + flags +
+                            "SECTION\n3.2 -1.2 0.3 0.4 -1.0\nSECTION\n3 0 0.3 0.6 -1.0\nCLAF\n0.9\n");
+  for (double mach : {0.3, 1.6}) {
+    const auto sa = support::solve(a, mach, 0.05), sb = support::solve(b, mach, 0.05);
+    EXPECT_TRUE(sa.aero->aic().uses_symmetry());
+    EXPECT_TRUE(sb.aero->aic().uses_symmetry());
+    const auto& ca = sa.result.coefficients;
+    const auto& cb = sb.result.coefficients;
+    for (auto [x, y] : {std::pair{ca.CL, cb.CL}, {ca.Cm, cb.Cm}, {ca.CD, cb.CD}})
+      EXPECT_NEAR(x, y, 1e-10 * std::abs(y)) << "M=" << mach;
+    const Eigen::MatrixXd& da = sa.result.derivatives.value;
+    const Eigen::MatrixXd& db = sb.result.derivatives.value;
+    EXPECT_LT((da - db).norm(), 1e-10 * db.norm()) << "M=" << mach;
+  }
+}

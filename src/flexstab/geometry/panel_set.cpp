@@ -292,12 +292,13 @@ void find_mirrors(PanelSet& ps) {
     auto it = by_corner.find(key(ps.xb[i], -ps.yb[i], ps.zb[i]));
     if (it == by_corner.end()) continue;
     for (int j : it->second) {
-      // The halves must also have the same AIC rows (NOWAKE, CLAF) to be solved as a pair.
+      // The halves must also have the same AIC rows (NOWAKE, CLAF) to be solved as a pair
+      // (CLAF to rounding: a half written from tip to root interpolates it the other way).
       const Strip& si = ps.strips[ps.strip[i]];
       const Strip& sj = ps.strips[ps.strip[j]];
       const bool match = std::abs(ps.xb[j] - ps.xa[i]) < tol && std::abs(ps.yb[j] + ps.ya[i]) < tol &&
                          std::abs(ps.zb[j] - ps.za[i]) < tol && std::abs(ps.ca[j] - ps.cb[i]) < tol &&
-                         std::abs(ps.cb[j] - ps.ca[i]) < tol && si.claf == sj.claf &&
+                         std::abs(ps.cb[j] - ps.ca[i]) < tol && std::abs(si.claf - sj.claf) < 1e-12 &&
                          ps.surfaces[si.surface].nowake == ps.surfaces[sj.surface].nowake;
       if (match) { ps.mirror[i] = j; break; }
     }
