@@ -16,7 +16,7 @@ struct AeroArgs {
   std::string geometry;
   double mach = -1, alpha = 0, beta = 0, p = 0, q = 0, r = 0;
   std::vector<std::string> controls;
-  bool json = false, full_span = false, skip_bodies = false;
+  bool json = false, full_span = false, skip_bodies = false, linear_forces = false;
   double refine = 1.0, cp_fraction = -1;
 };
 }  // namespace
@@ -38,6 +38,8 @@ void add_aero_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->add_flag("--full-span", args->full_span, "solve the whole span (no symmetry split)");
   cmd->add_flag("--skip-bodies", args->skip_bodies, "skip BODY blocks with a warning");
+  cmd->add_flag("--linear-forces", args->linear_forces,
+                "FLEXSTAB's linear pressure-times-normal forces instead of the vortex (Kutta-Joukowski) forces");
   cmd->callback([&action, args] {
     action = [args]() {
       const auto geo = load_geometry(args->geometry, args->skip_bodies);
@@ -49,7 +51,8 @@ void add_aero_command(CLI::App& app, Action& action) {
       const aero::Reference ref = config::reference_of(geo);
       aero::AicOptions aopt;
       aopt.symmetry = args->full_span ? aero::SymmetryMode::Full : aero::SymmetryMode::Automatic;
-      const analysis::RigidAerodynamics aero(panels, ref, mach, geo.cdp, aopt);
+      const analysis::RigidAerodynamics aero(panels, ref, mach, geo.cdp, aopt, {},
+                                            args->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex);
       const double deg = std::numbers::pi / 180.0;
       analysis::FlightCondition fc{args->alpha * deg, args->beta * deg, args->p, args->q, args->r, {}};
       fc.delta = config::parse_control_settings(args->controls, panels.control_names, "--control");

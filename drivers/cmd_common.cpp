@@ -38,7 +38,7 @@ std::unique_ptr<analysis::RigidAerodynamics> case_aerodynamics(const config::Cas
                                                                const aero::AicOptions& opt) {
   std::unique_ptr<analysis::RigidAerodynamics> a;
   try {
-    a = std::make_unique<analysis::RigidAerodynamics>(ps, ref, mach, c.geometry.cdp, opt, c.corrections);
+    a = std::make_unique<analysis::RigidAerodynamics>(ps, ref, mach, c.geometry.cdp, opt, c.corrections, c.forces);
   } catch (const InputError& e) {
     if (e.file() != "corrections") throw;
     throw InputError(c.file, 0, "case.corrections", "corrections that fit the paneling", e.what());

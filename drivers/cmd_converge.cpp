@@ -20,7 +20,7 @@ void add_converge_command(CLI::App& app, Action& action) {
     std::string geometry;
     double mach = -1, ratio = 2.0;
     int levels = 3;
-    bool json = false, skip_bodies = false;
+    bool json = false, skip_bodies = false, linear_forces = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("converge", "paneling convergence study of the rigid derivatives");
@@ -30,6 +30,7 @@ void add_converge_command(CLI::App& app, Action& action) {
   cmd->add_option("--ratio", a->ratio, "panel-size ratio between levels (Nchord and Nspan multiply by it)");
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->add_flag("--skip-bodies", a->skip_bodies, "skip BODY blocks with a warning");
+  cmd->add_flag("--linear-forces", a->linear_forces, "FLEXSTAB's linear pressure-times-normal forces");
   cmd->callback([&action, a] {
     action = [a]() {
       const auto geo = load_geometry(a->geometry, a->skip_bodies);
@@ -42,7 +43,8 @@ void add_converge_command(CLI::App& app, Action& action) {
         popt.refine = refine;
         popt.cp_chord_fraction = config::default_cp_fraction(mach);
         const auto ps = geometry::build_panels(geo, popt);
-        const analysis::RigidAerodynamics aero(ps, ref, mach, geo.cdp);
+        const analysis::RigidAerodynamics aero(ps, ref, mach, geo.cdp, {}, {},
+                                              a->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex);
         const auto r = aero.analyse({});
         std::cerr << "flexstab: level with " << ps.size() << " panels done\n";
         std::vector<std::pair<std::string, double>> v = {

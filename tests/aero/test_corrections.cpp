@@ -76,10 +76,18 @@ TEST(Corrections, IncidenceIncrementActsAsAnAngleOfAttack) {
   c.incidence_deg = {{"wing", 1.5}};
   aero::apply_incidence(tilted, c);
   const auto ref = config::reference_of(g);
-  const analysis::RigidAerodynamics plain(ps, ref, 0.5), inc(tilted, ref, 0.5);
+  // The closed forms hold for FLEXSTAB's linear forces (force along the panel normal);
+  // the boundary condition itself, and so the pressures, are the same for either model.
+  const auto lin = aero::ForceModel::linear;
+  const analysis::RigidAerodynamics plain(ps, ref, 0.5, 0.0, {}, {}, lin), inc(tilted, ref, 0.5, 0.0, {}, {}, lin);
   const double a = plain.analyse({}).derivatives.get("CL", "alpha");
   EXPECT_NEAR(inc.coefficients({}).CL, std::sin(d) * a, 1e-12 * a);
   EXPECT_NEAR(inc.analyse({}).derivatives.get("CL", "alpha"), std::cos(d) * a, 1e-12 * a);
+  // Pressures at alpha = 0 of the tilted wing are those of the plain wing at alpha = d.
+  analysis::FlightCondition at_d;
+  at_d.alpha = d;
+  const Eigen::VectorXd p_inc = inc.pressures({}), p_plain = plain.pressures(at_d);
+  EXPECT_LT((p_inc - p_plain).cwiseAbs().maxCoeff(), 1e-12 * p_plain.cwiseAbs().maxCoeff());
   EXPECT_THROW(aero::surface_panels(ps, "tail"), InputError);
 }
 

@@ -26,7 +26,9 @@ TEST(EllipticWing, SpanLoadIsEllipticAndEfficiencyIsOne) {
     const auto g = support::elliptic_wing(aspect, 8, 32 << level);
     const auto s = support::solve(g, 0.0, 4.0 * pi / 180);
     const auto& c = s.result.coefficients;
-    const double e = c.CL * c.CL / (pi * aspect * c.CDi);
+    // The Trefftz-plane drag (the near-field drag of the vortex forces is checked against it
+    // in tests/aero/test_vortex_forces.cpp).
+    const double e = c.CL * c.CL / (pi * aspect * *s.result.CDi_trefftz);
     EXPECT_NEAR(e, 1.0, level == 0 ? 0.02 : 0.01) << "level " << level;
     EXPECT_LT(std::abs(e - 1.0), 0.7 * prev_e_err);
     prev_e_err = std::abs(e - 1.0);

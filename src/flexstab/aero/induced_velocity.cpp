@@ -23,8 +23,11 @@ Eigen::MatrixXd induced_velocity(const geometry::PanelSet& ps, const FieldPoints
     if (!sym || pts.mirror[p] == static_cast<int>(p) || pts.y[p] > 0.0) eval.push_back(static_cast<int>(p));
   Eigen::MatrixXd d(n, sym ? 2 * k : k);
   d.leftCols(k) = dcp;
+  // The mirror image of pressures dCp: pairs swap; a panel in the plane y = 0 is its own
+  // image with its normal reversed, so its image pressure is -dCp.
   if (sym)
-    for (Eigen::Index j = 0; j < n; ++j) d.row(j).tail(k) = dcp.row(ps.mirror[j]);
+    for (Eigen::Index j = 0; j < n; ++j)
+      d.row(j).tail(k) = ps.mirror[j] == j ? Eigen::RowVectorXd(-dcp.row(j)) : Eigen::RowVectorXd(dcp.row(ps.mirror[j]));
   const Eigen::Index kk = d.cols();
 
   std::vector<double> ex, ey, ez;

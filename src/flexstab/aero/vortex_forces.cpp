@@ -1,6 +1,7 @@
 #include "flexstab/aero/vortex_forces.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -12,6 +13,11 @@ const char* to_string(ForceModel m) { return m == ForceModel::vortex ? "vortex" 
 namespace {
 
 using Key = std::array<long long, 4>;
+
+/// Offset of a side-edge line's two evaluation points, in strip widths: far above the
+/// kernels' regularization core (1e-10 panel sizes) and the rounding of the point's local
+/// coordinates, close enough that the smooth part of the velocity is the line's own value.
+constexpr double kEdgeOffset = 1e-4;
 
 /// Segments of one surface share their side edges bit for bit (geometry/panel_set.cpp
 /// builds a strip's edge b and the next strip's edge a from the same numbers), and the two
@@ -122,6 +128,10 @@ VortexElements vortex_elements(const geometry::PanelSet& ps) {
   e.taper.assign(n, {});
   e.mean_correction.assign(n, {});
   std::map<Key, int> by_key;  // segment index
+  struct Into { Eigen::Vector3d dir = Eigen::Vector3d::Zero(); double width = 0.0; };
+  // Every strip edge on each geometric line (y, z), loaded or not: (panel, side sign).
+  std::map<Key, std::vector<std::pair<int, int>>> lines;
+  std::vector<std::array<Into, 2>> into;  // per segment: the strip on its a side, on its b side
   for (const auto& st : ps.strips) {
     const bool noload = ps.surfaces[st.surface].noload;
     const int p0 = st.first_panel, nc = st.panel_count;
@@ -138,6 +148,12 @@ VortexElements vortex_elements(const geometry::PanelSet& ps) {
         if (ps.cb[q] != ps.ca[q]) e.taper[j].push_back({q, -(ps.cb[q] - ps.ca[q]) / st.width});
       }
     }
+    for (int side = 0; side < 2; ++side)
+      for (int r = 0; r < nc; ++r) {
+        const int j = p0 + r;
+        lines[key(0.0, side == 0 ? ps.ya[j] : ps.yb[j], side == 0 ? ps.za[j] : ps.zb[j], 0.0)].push_back(
+            {j, side == 0 ? -1 : 1});
+      }
     if (noload) continue;
     // Side-edge lines: -dPhi at edge a, +dPhi at edge b.
     for (int side = 0; side < 2; ++side) {
@@ -153,13 +169,15 @@ VortexElements vortex_elements(const geometry::PanelSet& ps) {
         auto it = by_key.find(k);
         if (it == by_key.end()) {
           VortexElements::Segment s;
-          s.point = static_cast<int>(e.px.size());
           s.x0 = x0, s.length = len, s.y = y, s.z = z;
-          e.px.push_back(x0 + 0.5 * len), e.py.push_back(y), e.pz.push_back(z);
           it = by_key.emplace(k, static_cast<int>(e.segments.size())).first;
           e.segments.push_back(std::move(s));
+          into.emplace_back();
         }
         auto& s = e.segments[it->second];
+        // The direction from the edge into this strip, in its plane.
+        auto& d = into[it->second][side];
+        if (d.width == 0.0) d = {side == 0 ? st.span_axis : Eigen::Vector3d(-st.span_axis), st.width};
         for (int i = 0; i < r; ++i) {
           const int q = p0 + i;
           s.constant.push_back({q, sign * (side == 0 ? ps.ca[q] : ps.cb[q])});
@@ -168,16 +186,48 @@ VortexElements vortex_elements(const geometry::PanelSet& ps) {
       }
     }
   }
+  // Two evaluation points per segment, a small distance either side of the line in the
+  // planes of the strips it bounds (a free edge: the outside point in the strip's plane
+  // extended). Their mean is the velocity on the line without its own singular part: the
+  // kernels' value exactly on an edge is the principal value only when the point lies on
+  // the edge to the last bit, which rounding defeats on tilted panels. When the two sides
+  // are not opposite (a dihedral break, the root of a wing with dihedral), the line's own
+  // near field, s/(4 pi delta) x (x d) per unit strength s, does not cancel and is taken off
+  // (VortexElements::Segment::self).
+  for (std::size_t g = 0; g < e.segments.size(); ++g) {
+    auto& s = e.segments[g];
+    auto [da, db] = into[g];  // a side: strip on the +s side of the line; b side: on the -s side
+    if (da.width == 0.0) da = {-db.dir, db.width};
+    if (db.width == 0.0) db = {-da.dir, da.width};
+    const double delta = kEdgeOffset * std::min(da.width, db.width);
+    const Eigen::Vector3d mid(s.x0 + 0.5 * s.length, s.y, s.z);
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector3d p = mid + delta * (side == 0 ? da.dir : db.dir);
+      s.points[side] = static_cast<int>(e.px.size());
+      e.px.push_back(p.x()), e.py.push_back(p.y()), e.pz.push_back(p.z());
+    }
+    s.self = Eigen::Vector3d::UnitX().cross(0.5 * (da.dir + db.dir)) / (4.0 * std::numbers::pi * delta);
+    // Everything on this line at the midpoint, of every surface, over the surface or in
+    // its wake (two surfaces whose edges coincide, a tail root on a fin root).
+    for (const auto& [j, sg] : lines[key(0.0, s.y, s.z, 0.0)]) {
+      const bool a = sg < 0;
+      const double x_le = a ? ps.xa[j] : ps.xb[j], c = a ? ps.ca[j] : ps.cb[j];
+      const double l = std::clamp(mid.x() - x_le, 0.0, c);
+      if (l > 0.0) s.on_line.push_back({j, sg * l});
+    }
+  }
   mean_corrections(ps, e);
   // Mirror partners of the points, when the panel set is symmetric.
   if (ps.symmetric()) {
     e.mirror.assign(e.px.size(), -1);
     for (std::size_t i = 0; i < n; ++i) e.mirror[i] = ps.mirror[i];
+    std::map<Key, int> by_point;
+    for (std::size_t p = n; p < e.px.size(); ++p) by_point[key(e.px[p], e.py[p], e.pz[p], 0.0)] = static_cast<int>(p);
     bool complete = true;
-    for (const auto& s : e.segments) {
-      const auto it = by_key.find(key(s.x0, -s.y, s.z, s.length));
-      if (it == by_key.end()) { complete = false; break; }
-      e.mirror[s.point] = e.segments[it->second].point;
+    for (std::size_t p = n; p < e.px.size() && complete; ++p) {
+      const auto it = by_point.find(key(e.px[p], -e.py[p], e.pz[p], 0.0));
+      if (it == by_point.end()) complete = false;
+      else e.mirror[p] = it->second;
     }
     if (!complete) e.mirror.clear();
   }
@@ -247,10 +297,16 @@ QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexEle
     Eigen::RowVectorXd a = Eigen::RowVectorXd::Zero(k), b = Eigen::RowVectorXd::Zero(k);
     for (const auto& [q, c] : s.constant) a += c * dcp.row(q);
     for (const auto& [q, c] : s.ramp) b += c * dcp.row(q);
+    Eigen::RowVectorXd on = Eigen::RowVectorXd::Zero(k);
+    for (const auto& [q, c] : s.on_line) on += c * dcp.row(q);
+    // Velocity on the line: mean of the two points, less the line's own near field there.
+    Eigen::MatrixXd on_line = 0.5 * (vel.middleRows(3 * s.points[0], 3) + vel.middleRows(3 * s.points[1], 3)) -
+                              s.self * on;
+    on_line -= vel.middleRows(3 * s.points[0], 3);  // add() starts from points[0]'s velocity
     for (double t : {g1, g2}) {
       const double xi = t * s.length;
-      add(0.5 * s.length * inv_s * (a + xi * b), Eigen::Vector3d(s.x0 + xi, s.y, s.z), s.point,
-          Eigen::Vector3d::UnitX());
+      add(0.5 * s.length * inv_s * (a + xi * b), Eigen::Vector3d(s.x0 + xi, s.y, s.z), s.points[0],
+          Eigen::Vector3d::UnitX(), &on_line);
     }
   }
   const Eigen::Index ne = static_cast<Eigen::Index>(left.size());

@@ -45,7 +45,7 @@ const char* to_string(ForceModel m);
 /// The vortex elements of unit dCp on every panel and the points where the force model
 /// needs the induced velocity. Geometry only: built once per panel set.
 struct VortexElements {
-  /// Field points: the n panel centroids first, then one point per side-edge segment.
+  /// Field points: the n panel centroids first, then two per side-edge segment.
   std::vector<double> px, py, pz;
   /// Mirror partner of each point in y = 0 (itself on the plane); empty unless the panel
   /// set is symmetric (PanelSet::symmetric), in which case every point has one.
@@ -58,7 +58,13 @@ struct VortexElements {
   /// One panel-long segment of a side-edge line over the surface: x in [x0, x0 + length]
   /// at (y, z). Its strength per unit V/2 is sum_j dCp_j (a_j + b_j (x - x0)).
   struct Segment {
-    int point = 0;  ///< index into px/py/pz
+    /// Two field points a small distance either side of the line (see vortex_elements).
+    std::array<int, 2> points{0, 0};
+    /// The line's own near field at their mean, per unit strength (taken off), and the
+    /// strength on this geometric line at the segment's midpoint from every strip edge that
+    /// lies on it (other surfaces' and wakes included): (panel, coefficient of dCp).
+    Eigen::Vector3d self = Eigen::Vector3d::Zero();
+    std::vector<std::pair<int, double>> on_line;
     double x0 = 0, length = 0, y = 0, z = 0;
     std::vector<std::pair<int, double>> constant;  ///< (panel, a_j)
     std::vector<std::pair<int, double>> ramp;      ///< (panel, b_j)

@@ -147,7 +147,7 @@ class RigidAerodynamics : public CoefficientModel {
   RigidAerodynamics(const geometry::PanelSet& panels, const aero::Reference& ref, double mach,
                     double cdp = 0.0, const aero::AicOptions& options = {},
                     const aero::AeroCorrections& corrections = {},
-                    aero::ForceModel forces = aero::ForceModel::linear);
+                    aero::ForceModel forces = aero::ForceModel::vortex);
 
   const aero::AicSystem& aic() const { return aic_; }
   /// dCp of right-hand sides over every panel, with the corrections (use this, not aic()).

@@ -378,8 +378,14 @@ CaseInput read_case(const std::string& path) {
   }
   if (top.has("solution")) {
     const Node s = top["solution"];
-    s.only({"full_span"});
+    s.only({"full_span", "forces"});
     c.full_span = s.has("full_span") && s["full_span"].flag();
+    if (s.has("forces")) {
+      const std::string f = s["forces"].text();
+      if (f == "vortex") c.forces = aero::ForceModel::vortex;
+      else if (f == "linear") c.forces = aero::ForceModel::linear;
+      else s["forces"].fail("vortex or linear", "'" + f + "'");
+    }
   }
   if (top.has("structure")) c.structure = read_structure(c.file, top["structure"].node, c.units);
   if (top.has("mass")) c.mass = read_mass(top["mass"], c.units);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "flexstab/aero/corrections.hpp"
+#include "flexstab/aero/vortex_forces.hpp"
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
 #include "flexstab/analysis/trim.hpp"
 #include "flexstab/config/avl_model.hpp"
@@ -74,6 +75,8 @@ struct CaseInput {
   double refine = 1.0;
   std::optional<double> cp_chord_fraction;
   bool full_span = false;
+  /// solution.forces: vortex (default) or linear (FLEXSTAB's pressure-times-normal forces).
+  aero::ForceModel forces = aero::ForceModel::vortex;
   std::vector<ConditionInput> conditions;
   std::string output_directory;  ///< resolved against the case file's folder
   std::string sweep_file;        ///< output.file for sweeps (default sweep.h5), resolved

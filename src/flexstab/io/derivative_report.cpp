@@ -30,6 +30,7 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
   j["panels"] = info.panels;
   j["symmetric_solution"] = info.symmetric_solution;
   j["axes"] = "stability axes; derivatives per radian; rates p b/2V, q c/2V, r b/2V";
+  j["forces"] = aero::to_string(aero.force_model());
   j["Sref"] = aero.reference().sref;
   j["Cref"] = aero.reference().cref;
   j["Bref"] = aero.reference().bref;
@@ -37,6 +38,8 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
   j["CL"] = finite(c.CL, "CL");
   j["CD"] = finite(c.CD, "CD");
   j["CDi"] = finite(c.CDi, "CDi");
+  // Trefftz-plane induced drag of the same pressures (subsonic only).
+  j["CDff"] = r.CDi_trefftz ? nlohmann::json(finite(*r.CDi_trefftz, "CDff")) : nlohmann::json(nullptr);
   j["CY"] = finite(c.CY, "CY");
   j["Cl"] = finite(c.Cl, "Cl");
   j["Cm"] = finite(c.Cm, "Cm");
@@ -70,7 +73,12 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
                    r.condition.alpha * kDeg, r.condition.beta * kDeg);
   s += fmt::format("  Sref {:.5g}   Cref {:.5g}   Bref {:.5g}   Xref {:.5g}\n\n", ref.sref, ref.cref,
                    ref.bref, ref.point.x());
+  s += fmt::format("  forces {}\n",
+                   aero.force_model() == aero::ForceModel::vortex
+                       ? "vortex (Kutta-Joukowski on the panels' vorticity, local velocity; CDi near field)"
+                       : "linear (pressure times normal; CDi Trefftz plane subsonic, pressure supersonic)");
   s += fmt::format("  CL  {:11.6f}   CD  {:11.6f}   CDi {:11.6f}   CY  {:11.6f}\n", c.CL, c.CD, c.CDi, c.CY);
+  if (r.CDi_trefftz) s += fmt::format("  CDff {:10.6f}   (Trefftz plane)\n", *r.CDi_trefftz);
   s += fmt::format("  Cl  {:11.6f}   Cm  {:11.6f}   Cn  {:11.6f}   (stability axes)\n", c.Cl, c.Cm, c.Cn);
   s += fmt::format("  CL0 {:11.6f}   CD0 {:11.6f}   Cm0 {:11.6f}\n\n", r.at_zero.CL, r.at_zero.CD, r.at_zero.Cm);
   s += "  Stability derivatives, stability axes, per radian (rates p b/2V, q c/2V, r b/2V)\n";
