@@ -160,20 +160,39 @@ ConditionAnalysis CaseAnalysis::analyse(const config::ConditionInput& ci) {
                                                                      {"SE fixed-free", &flex_->fixed_free}};
   for (const auto& [name, G] : supports) {
     const double qD = G == &flex_->free_free ? s.divergence_free_free : s.divergence_fixed_free;
-    const analysis::StaticElastic se(*s.ops, *G, q, qD), se_dq(*s.ops, *G, q + dq, qD);
-    const analysis::CoefficientModel m = se.moved(moment_ref), m_dq = se_dq.moved(moment_ref);
-    out.columns.push_back(analysis::analyse_column(name, {&m, &m_dq, dq, table, &rigid_model}, fc, air, mass, trim));
+    // With vortex forces the elastic airplane is linear about a state: it is linearized at
+    // the condition, and again at each trimmed state (analysis::analyse_column).
+    const bool vortex = aero.force_model() == aero::ForceModel::vortex;
+    // The last airplane linearized (vortex forces), kept for the deflection of the state.
+    auto last = std::make_shared<std::optional<analysis::StaticElastic>>();
+    const auto* ops = s.ops.get();
+    auto elastic_at = [=](const analysis::FlightCondition& st) -> const analysis::StaticElastic& {
+      last->emplace(*ops, *G, q, qD, analysis::ElasticReference{st, moment_ref});
+      return **last;
+    };
+    const analysis::CoefficientModel m = elastic_at(fc).moved(moment_ref);
+    std::optional<analysis::CoefficientModel> m_dq;
+    if (!vortex) m_dq.emplace(analysis::StaticElastic(*s.ops, *G, q + dq, qD).moved(moment_ref));
+    analysis::ColumnInputs in{&m, m_dq ? &*m_dq : nullptr, dq, table, &rigid_model};
+    if (vortex) {
+      in.linearized = [=](const analysis::FlightCondition& st) { return elastic_at(st).moved(moment_ref); };
+      in.linearized_at_dq = [=](const analysis::FlightCondition& st) {
+        return analysis::StaticElastic(*ops, *G, q + dq, qD, {st, moment_ref}).moved(moment_ref);
+      };
+    }
+    out.columns.push_back(analysis::analyse_column(name, in, fc, air, mass, trim));
     // The deflection of the trimmed state, through the same recombination as the moved
     // model's unit solutions (rates about the new point).
     const auto& st = out.columns.back().stability.condition;
-    const Eigen::VectorXd d = se.unit_deflection() * analysis::moved_combination(se.combination(st), ref_.point - moment_ref);
+    const analysis::StaticElastic& se_at = **last;
+    const Eigen::VectorXd d = se_at.unit_deflection() * analysis::moved_combination(se_at.combination(st), ref_.point - moment_ref);
     if (G == &flex_->free_free) {
-      es.divergence_free_free = se.divergence();
+      es.divergence_free_free = se_at.divergence();
       es.max_deflection = largest(d, flex_->assembled, 0);
       es.max_twist = largest(d, flex_->assembled, 3);
       out.deflection_free_free = d;
     } else {
-      es.divergence_fixed_free = se.divergence();
+      es.divergence_fixed_free = se_at.divergence();
       out.deflection_fixed_free = d;
     }
   }

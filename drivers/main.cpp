@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const auto world = flexstab::parallel::Communicator::world();
   // One BLAS thread per rank when the ranks fill the cores (unless the user said otherwise).
   flexstab::parallel::apply_blas_thread_policy(world);
+  flexstab::parallel::apply_eigen_thread_policy();
   // Only rank 0 speaks; the others compute in step and stay silent.
   if (world.rank() != 0) {
     std::cout.setstate(std::ios::failbit);

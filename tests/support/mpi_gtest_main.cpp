@@ -6,9 +6,11 @@
 #include <cstdio>
 
 #include "flexstab/parallel/communicator.hpp"
+#include "flexstab/parallel/thread_policy.hpp"
 
 int main(int argc, char** argv) {
   flexstab::parallel::MpiSession session(&argc, &argv);
+  flexstab::parallel::apply_eigen_thread_policy();
   ::testing::InitGoogleTest(&argc, argv);
   const auto world = flexstab::parallel::Communicator::world();
   if (world.rank() != 0) {

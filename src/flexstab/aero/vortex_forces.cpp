@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -29,6 +30,14 @@ struct SegmentKeys {
     return {std::llround(x0 / tol), std::llround(y / tol), std::llround(z / tol), std::llround(len / tol)};
   }
 };
+
+/// m += a b (3-vector times row): written out, since Eigen sends an outer product through
+/// its threaded matrix product, whose set-up costs more than this work.
+template <class M>
+void add_outer(M&& m, const Eigen::Vector3d& a, const Eigen::RowVectorXd& b) {
+  for (Eigen::Index c = 0; c < b.size(); ++c)
+    for (int i = 0; i < 3; ++i) m(i, c) += a(i) * b(c);
+}
 
 /// Antiderivative in u, zero at u = 0, of asinh(A/|u| - mu sgn(u)): the normalwash shape
 /// of a swept segment (see MeanCorrection). For u > 0, with a = 1 + mu^2, b = -2 A mu,
@@ -113,7 +122,7 @@ void mean_corrections(const geometry::PanelSet& ps, VortexElements& e) {
 
 }  // namespace
 
-VortexElements vortex_elements(const geometry::PanelSet& ps) {
+VortexElements vortex_elements(const geometry::PanelSet& ps, double mach) {
   VortexElements e;
   const std::size_t n = ps.size();
   double scale = 1e-30;
@@ -217,6 +226,22 @@ VortexElements vortex_elements(const geometry::PanelSet& ps) {
     }
   }
   mean_corrections(ps, e);
+  // The corrections' coefficients at this Mach number, summed per source panel.
+  e.mean_coefficients.assign(n, {});
+  if (mach < 1.0) {
+    const double beta = std::sqrt(1.0 - mach * mach);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::map<int, double> sum;
+      for (const auto& mc : e.mean_correction[j]) {
+        // The segment's normalwash is sqrt(beta^2 + m^2)/(8 pi) times -[asinh(A2/|u|) -
+        // asinh(A1/|u|)] per unit dCp_q, A = a (beta^2 + m^2)/beta (see MeanCorrection).
+        const double k2 = beta * beta + mc.m * mc.m, f = k2 / beta;
+        const double d = segment_mean_minus_point(mc.u0, mc.u1, mc.u_at, mc.a1 * f, mc.a2 * f, mc.m / beta);
+        sum[mc.panel] += mc.sign * std::sqrt(k2) / (8.0 * std::numbers::pi) * d;
+      }
+      e.mean_coefficients[j].assign(sum.begin(), sum.end());
+    }
+  }
   // Mirror partners of the points, when the panel set is symmetric.
   if (ps.symmetric()) {
     e.mirror.assign(e.px.size(), -1);
@@ -234,23 +259,27 @@ VortexElements vortex_elements(const geometry::PanelSet& ps) {
   return e;
 }
 
-QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexElements& el, const Reference& ref,
-                                   double mach, const Eigen::MatrixXd& dcp, const Eigen::MatrixXd& vel) {
+namespace {
+
+/// Every vortex element of the unit solutions (dcp n x K, vel 3P x K): its strength row
+/// l (weight included: the force coefficient per q Sref is (l . c) (f c)), the force
+/// direction per unit column f = (velocity columns) x d (3 x K), the point where it acts and
+/// the panels it belongs to (for the load transfer to a structure).
+using ElementVisitor = std::function<void(const Eigen::RowVectorXd& l, const Eigen::Matrix<double, 3, Eigen::Dynamic>& f,
+                                          const Eigen::Vector3d& r, const std::vector<int>& panels)>;
+
+void visit_elements(const geometry::PanelSet& ps, const VortexElements& el, const Reference& ref, double mach,
+                    const Eigen::MatrixXd& dcp, const Eigen::MatrixXd& vel, const ElementVisitor& visit) {
   const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
   const Eigen::Index k = dcp.cols();
   if (dcp.rows() != n || vel.rows() != 3 * static_cast<Eigen::Index>(el.point_count()) || vel.cols() != k || k < 6)
-    throw std::invalid_argument("vortex_force_forms: unit solutions do not match the panels or the force points");
-  // Each element e contributes weight * (l_e . c) ((M_e c) x d_e) at arm r_e: l_e the
-  // strength row (combination of dCp rows), M_e = (free stream + rotation at r_e) + the
-  // induced velocity at its point. Stacked, the forms are L^T R_i.
-  std::vector<Eigen::RowVectorXd> left;
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> fcol, mcol;
+    throw std::invalid_argument("vortex forces: unit solutions do not match the panels or the force points");
   const double inv_s = 1.0 / ref.sref;
-  const double beta = mach < 1.0 ? std::sqrt(1.0 - mach * mach) : 0.0;
-  auto add = [&](const Eigen::RowVectorXd& l, const Eigen::Vector3d& r, int point, const Eigen::Vector3d& d,
-                 const Eigen::MatrixXd* extra = nullptr) {
-    Eigen::Matrix<double, 3, Eigen::Dynamic> m = vel.middleRows(3 * point, 3);
-    if (extra) m += *extra;
+  (void)mach;  // its effect is in the elements' mean-normalwash coefficients
+  std::vector<int> owners;
+  auto add = [&](const Eigen::RowVectorXd& l, const Eigen::Vector3d& r, const Eigen::MatrixXd& v,
+                 const Eigen::Vector3d& d) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> m = v;
     // Air velocity relative to the body per unit column: wind w, and -(Omega x rho) for
     // rotation (aero/boundary_conditions.hpp).
     const Eigen::Vector3d rho = r - ref.point;
@@ -258,36 +287,25 @@ QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexEle
       m(c, UnitRhs::wind + c) += 1.0;
       m.col(UnitRhs::rotation + c) -= Eigen::Vector3d::Unit(c).cross(rho);
     }
-    Eigen::Matrix<double, 3, Eigen::Dynamic> f(3, k), mo(3, k);
-    for (Eigen::Index c = 0; c < k; ++c) {
-      const Eigen::Vector3d fc = Eigen::Vector3d(m.col(c)).cross(d);
-      f.col(c) = fc;
-      mo.col(c) = rho.cross(fc);
-    }
-    left.push_back(l);
-    fcol.push_back(std::move(f));
-    mcol.push_back(std::move(mo));
+    Eigen::Matrix<double, 3, Eigen::Dynamic> f(3, k);
+    for (Eigen::Index c = 0; c < k; ++c) f.col(c) = Eigen::Vector3d(m.col(c)).cross(d);
+    visit(l, f, r, owners);
   };
   for (Eigen::Index j = 0; j < n; ++j) {
     if (!el.loaded[j]) continue;
+    owners.assign(1, static_cast<int>(j));
     const Eigen::Vector3d g = ps.centroid(j);
-    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(3, k);
-    if (beta > 0.0) {
+    Eigen::MatrixXd v = vel.middleRows(3 * j, 3);
+    if (!el.mean_coefficients[j].empty()) {
       Eigen::RowVectorXd dw = Eigen::RowVectorXd::Zero(k);
-      for (const auto& mc : el.mean_correction[j]) {
-        // The segment's normalwash is sqrt(beta^2 + m^2)/(8 pi) times -[asinh(A2/|u|) -
-        // asinh(A1/|u|)] per unit dCp_q, A = a (beta^2 + m^2)/beta (see MeanCorrection).
-        const double k2 = beta * beta + mc.m * mc.m, f = k2 / beta;
-        const double d = segment_mean_minus_point(mc.u0, mc.u1, mc.u_at, mc.a1 * f, mc.a2 * f, mc.m / beta);
-        dw += (mc.sign * std::sqrt(k2) / (8.0 * std::numbers::pi) * d) * dcp.row(mc.panel);
-      }
-      mean = ps.normal(j) * dw;
+      for (const auto& [q, c] : el.mean_coefficients[j]) dw += c * dcp.row(q);
+      add_outer(v, ps.normal(j), dw);
     }
-    add(ps.area[j] * inv_s * dcp.row(j), g, static_cast<int>(j), el.tau.col(j), &mean);
+    add(ps.area[j] * inv_s * dcp.row(j), g, v, el.tau.col(j));
     if (!el.taper[j].empty()) {
       Eigen::RowVectorXd t = Eigen::RowVectorXd::Zero(k);
       for (const auto& [q, a] : el.taper[j]) t += a * dcp.row(q);
-      add(ps.area[j] * inv_s * t, g, static_cast<int>(j), Eigen::Vector3d::UnitX());
+      add(ps.area[j] * inv_s * t, g, vel.middleRows(3 * j, 3), Eigen::Vector3d::UnitX());
     }
   }
   // Two-point Gauss along each segment: exact for the strength (linear) times the free
@@ -300,15 +318,36 @@ QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexEle
     Eigen::RowVectorXd on = Eigen::RowVectorXd::Zero(k);
     for (const auto& [q, c] : s.on_line) on += c * dcp.row(q);
     // Velocity on the line: mean of the two points, less the line's own near field there.
-    Eigen::MatrixXd on_line = 0.5 * (vel.middleRows(3 * s.points[0], 3) + vel.middleRows(3 * s.points[1], 3)) -
-                              s.self * on;
-    on_line -= vel.middleRows(3 * s.points[0], 3);  // add() starts from points[0]'s velocity
+    Eigen::MatrixXd v = 0.5 * (vel.middleRows(3 * s.points[0], 3) + vel.middleRows(3 * s.points[1], 3));
+    add_outer(v, -s.self, on);
+    // The line's load goes to the panels whose edge it is (their centroids carry it).
+    owners.clear();
+    for (const auto& [q, c] : s.ramp) owners.push_back(q);
     for (double t : {g1, g2}) {
       const double xi = t * s.length;
-      add(0.5 * s.length * inv_s * (a + xi * b), Eigen::Vector3d(s.x0 + xi, s.y, s.z), s.points[0],
-          Eigen::Vector3d::UnitX(), &on_line);
+      add(0.5 * s.length * inv_s * (a + xi * b), Eigen::Vector3d(s.x0 + xi, s.y, s.z), v, Eigen::Vector3d::UnitX());
     }
   }
+}
+
+}  // namespace
+
+QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexElements& el, const Reference& ref,
+                                   double mach, const Eigen::MatrixXd& dcp, const Eigen::MatrixXd& vel) {
+  // Each element contributes (l . c)(f c) at arm rho: stacked, the forms are L^T R_i.
+  const Eigen::Index k = dcp.cols();
+  std::vector<Eigen::RowVectorXd> left;
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> fcol, mcol;
+  visit_elements(ps, el, ref, mach, dcp, vel,
+                 [&](const Eigen::RowVectorXd& l, const Eigen::Matrix<double, 3, Eigen::Dynamic>& f,
+                     const Eigen::Vector3d& r, const std::vector<int>&) {
+                   const Eigen::Vector3d rho = r - ref.point;
+                   Eigen::Matrix<double, 3, Eigen::Dynamic> mo(3, k);
+                   for (Eigen::Index c = 0; c < k; ++c) mo.col(c) = rho.cross(Eigen::Vector3d(f.col(c)));
+                   left.push_back(l);
+                   fcol.push_back(f);
+                   mcol.push_back(std::move(mo));
+                 });
   const Eigen::Index ne = static_cast<Eigen::Index>(left.size());
   Eigen::MatrixXd L(ne, k);
   for (Eigen::Index e = 0; e < ne; ++e) L.row(e) = left[e];
@@ -322,6 +361,32 @@ QuadraticForces vortex_force_forms(const geometry::PanelSet& ps, const VortexEle
     out.force[i] = L.transpose() * rf;
     out.moment[i] = L.transpose() * rm;
   }
+  return out;
+}
+
+PanelForceJacobian vortex_panel_force_jacobian(const geometry::PanelSet& ps, const VortexElements& el,
+                                               const Reference& ref, double mach, const Eigen::MatrixXd& dcp,
+                                               const Eigen::MatrixXd& vel, const Eigen::VectorXd& z0) {
+  const Eigen::Index n = static_cast<Eigen::Index>(ps.size()), k = dcp.cols();
+  if (z0.size() != k) throw std::invalid_argument("vortex_panel_force_jacobian: state does not match the columns");
+  PanelForceJacobian out;
+  out.force = Eigen::VectorXd::Zero(3 * n);
+  out.jacobian = Eigen::MatrixXd::Zero(3 * n, k);
+  visit_elements(ps, el, ref, mach, dcp, vel,
+                 [&](const Eigen::RowVectorXd& l, const Eigen::Matrix<double, 3, Eigen::Dynamic>& f,
+                     const Eigen::Vector3d&, const std::vector<int>& panels) {
+                   // f_e(z) = (l . z)(f z): value and derivative at z0, shared among its panels.
+                   const double s = l.dot(z0);
+                   Eigen::Vector3d fz = Eigen::Vector3d::Zero();
+                   for (Eigen::Index c = 0; c < k; ++c) fz += f.col(c) * z0(c);
+                   const double share = 1.0 / static_cast<double>(panels.size());
+                   for (int j : panels) {
+                     out.force.segment(3 * j, 3) += share * s * fz;
+                     auto rows = out.jacobian.middleRows(3 * j, 3);
+                     rows += (share * s) * f;
+                     add_outer(rows, share * fz, l);
+                   }
+                 });
   return out;
 }
 

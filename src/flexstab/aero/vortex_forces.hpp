@@ -90,6 +90,9 @@ struct VortexElements {
     double m;           ///< dx/ds of the line in i's span coordinate
   };
   std::vector<std::vector<MeanCorrection>> mean_correction;
+  /// The same at the elements' Mach number: correction of panel i's normalwash per unit dCp
+  /// of each panel q, (q, coefficient); empty supersonic (the 2-D near field is local there).
+  std::vector<std::vector<std::pair<int, double>>> mean_coefficients;
 
   /// Taper sheets lying on panel r: (panel j upstream in the strip, strength per unit
   /// width per unit V/2 and dCp_j), acting over panel r's area at its centroid.
@@ -98,7 +101,8 @@ struct VortexElements {
   std::size_t point_count() const { return px.size(); }
 };
 
-VortexElements vortex_elements(const geometry::PanelSet& panels);
+/// The elements of a panel set at a Mach number (the mean-normalwash coefficients depend on it).
+VortexElements vortex_elements(const geometry::PanelSet& panels, double mach);
 
 /// Quadratic forms of the force (geometry axes, per q Sref) and of the moment about the
 /// reference point (per q Sref, length units): C_F,i = c^T force[i] c, C_M,i = c^T moment[i] c.
@@ -113,5 +117,17 @@ struct QuadraticForces {
 QuadraticForces vortex_force_forms(const geometry::PanelSet& panels, const VortexElements& elements,
                                    const Reference& ref, double mach, const Eigen::MatrixXd& dcp,
                                    const Eigen::MatrixXd& velocity);
+
+/// The vortex forces as loads on the panels (each element's force given to the panel(s) it
+/// belongs to, acting at their centroids), at combination z0 of the columns: the force
+/// per q Sref on panel j in rows 3j..3j+2 (geometry axes), and its derivative with respect to
+/// every column's weight. This is the load map of a structure, linearized at z0.
+struct PanelForceJacobian {
+  Eigen::VectorXd force;     ///< 3 n
+  Eigen::MatrixXd jacobian;  ///< 3 n x K
+};
+PanelForceJacobian vortex_panel_force_jacobian(const geometry::PanelSet& panels, const VortexElements& elements,
+                                               const Reference& ref, double mach, const Eigen::MatrixXd& dcp,
+                                               const Eigen::MatrixXd& velocity, const Eigen::VectorXd& z0);
 
 }  // namespace flexstab::aero

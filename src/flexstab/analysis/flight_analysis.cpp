@@ -21,9 +21,59 @@ MassProperties body_inertia(const AirplaneMass& m) {
 
 }  // namespace
 
-ColumnResult analyse_column(const std::string& name, const ColumnInputs& in, const FlightCondition& given,
+namespace {
+double state_distance(const FlightCondition& a, const FlightCondition& b) {
+  double d = std::abs(a.alpha - b.alpha) + std::abs(a.beta - b.beta) + std::abs(a.phat - b.phat) +
+             std::abs(a.qhat - b.qhat) + std::abs(a.rhat - b.rhat);
+  for (std::size_t i = 0; i < std::min(a.delta.size(), b.delta.size()); ++i) d += std::abs(a.delta[i] - b.delta[i]);
+  return d;
+}
+}  // namespace
+
+ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, const FlightCondition& given,
                             const std::optional<AirData>& air, const std::optional<AirplaneMass>& mass,
                             const std::optional<TrimRequest>& request, double g) {
+  if (in0.linearized) {
+    // Linearize at the given state (option 3) or iterate with trim: trim the model
+    // linearized at the last state until the trimmed state changes by less than 1e-10
+    // rad (angles, controls; rates non-dimensional).
+    // The first pass uses the model as given (linearized at `given`); the q + dq model,
+    // needed only for the speed stability, is built at the final state.
+    std::optional<CoefficientModel> m, mdq;
+    FlightCondition at = given;
+    if (at.delta.empty()) at.delta.assign(in0.model->control_count(), 0.0);
+    ColumnInputs in = in0;
+    in.linearized = nullptr;
+    in.linearized_at_dq = nullptr;
+    if (request) {
+      in.model_at_dq = nullptr;
+      for (int passes = 1;; ++passes) {
+        const TrimResult t = analyse_column(name, in, given, air, mass, request, g).trim.value();
+        const double moved = state_distance(t.condition, at);
+        at = t.condition;
+        if (moved < 1e-10) {
+          ColumnInputs fin = in0;
+          fin.linearized = nullptr;
+          fin.linearized_at_dq = nullptr;
+          fin.model = in.model;
+          if (in0.linearized_at_dq) fin.model_at_dq = &mdq.emplace(in0.linearized_at_dq(at));
+          ColumnResult r = analyse_column(name, fin, given, air, mass, request, g);
+          r.linearizations = passes;
+          r.notes.push_back(fmt::format("elastic airplane linearized at its trimmed state: {} passes", passes));
+          return r;
+        }
+        if (passes >= 12)
+          throw AnalysisError(fmt::format("{}: trim of the elastic airplane linearized at its trimmed state did "
+                                          "not settle in 12 passes (last change {:.3g})", name, moved));
+        m.emplace(in0.linearized(at));
+        in.model = &*m;
+      }
+    }
+    ColumnResult r = analyse_column(name, in, given, air, mass, request, g);
+    r.linearizations = 1;
+    return r;
+  }
+  const ColumnInputs& in = in0;
   const CoefficientModel* model = in.model;
   const CoefficientModel* model_dq = in.model_at_dq;
   std::optional<CoefficientModel> tabled, tabled_dq;

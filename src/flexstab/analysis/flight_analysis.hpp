@@ -5,6 +5,7 @@
 // Rate derivatives with respect to alpha-dot (Table 4) need the unsteady aerodynamics,
 // which is not built yet: the dynamics are quasi-static and the result says so.
 #pragma once
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,7 @@ struct ColumnResult {
   std::optional<DynamicStabilityResult> dynamics;
   Eigen::VectorXd dcp;                ///< lifting pressures at the condition
   std::vector<std::string> notes;
+  int linearizations = 0;             ///< re-linearizations of an elastic model (0: none needed)
 };
 
 struct ColumnInputs {
@@ -61,6 +63,11 @@ struct ColumnInputs {
   /// airplane it is measured against (both null: option 1).
   const NonlinearTable* table = nullptr;
   const CoefficientModel* rigid = nullptr;
+  /// An elastic airplane with vortex forces is linear only about a state: the model
+  /// linearized at a given state (and the same at q + dq). When set, `model` is the start
+  /// and trim re-linearizes at each trimmed state until the state stops moving; the tables
+  /// are then those of the model linearized at the final state.
+  std::function<CoefficientModel(const FlightCondition&)> linearized, linearized_at_dq;
 };
 
 ColumnResult analyse_column(const std::string& name, const ColumnInputs& in, const FlightCondition& given,

@@ -41,7 +41,7 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
   UnitSolutions unit;
   unit.forces = forces;
   if (forces == aero::ForceModel::vortex) {
-    elements_ = std::make_shared<const aero::VortexElements>(aero::vortex_elements(ps));
+    elements_ = std::make_shared<const aero::VortexElements>(aero::vortex_elements(ps, mach));
     unit.elements = elements_;
     unit.velocity = induced_velocity(u);
   }
@@ -133,7 +133,7 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> CoefficientModel::combination(const T* s) co
   using std::sin;
   const T alpha = s[0], beta = s[1];
   const std::size_t m = control_count();
-  Eigen::Matrix<T, Eigen::Dynamic, 1> c(6 + 3 * static_cast<Eigen::Index>(m));
+  Eigen::Matrix<T, Eigen::Dynamic, 1> c(6 + 3 * static_cast<Eigen::Index>(m) + (unit_.offset ? 1 : 0));
   // Unit wind in geometry axes (x aft, y right, z up): the air moves aft, up for alpha > 0,
   // to the left for beta > 0.
   const T w[3] = {cos(alpha) * cos(beta), -sin(beta), sin(alpha) * cos(beta)};
@@ -148,8 +148,31 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> CoefficientModel::combination(const T* s) co
   }
   for (std::size_t q = 0; q < m; ++q)
     for (int k = 0; k < 3; ++k) c(6 + 3 * static_cast<Eigen::Index>(q) + k) = s[5 + q] * w[k];
+  if (unit_.offset) c(c.size() - 1) = T(1.0);  // the linearized elastic airplane's reference part
   return c;
 }
+
+namespace {
+/// c^T H c without temporaries (evaluated many times per trim and per derivative table).
+template <class T>
+T quadratic(const Eigen::MatrixXd& H, const Eigen::Matrix<T, Eigen::Dynamic, 1>& c) {
+  T sum(0.0);
+  for (Eigen::Index j = 0; j < H.cols(); ++j) {
+    T col(0.0);
+    for (Eigen::Index i = 0; i < H.rows(); ++i) col += H(i, j) * c(i);
+    sum += col * c(j);
+  }
+  return sum;
+}
+/// M c for a real 3 x k matrix.
+template <class T>
+Eigen::Matrix<T, 3, 1> apply3(const Eigen::MatrixXd& M, const Eigen::Matrix<T, Eigen::Dynamic, 1>& c) {
+  Eigen::Matrix<T, 3, 1> r(T(0.0), T(0.0), T(0.0));
+  for (Eigen::Index j = 0; j < M.cols(); ++j)
+    for (int i = 0; i < 3; ++i) r(i) += M(i, j) * c(j);
+  return r;
+}
+}  // namespace
 
 template <class T>
 void CoefficientModel::evaluate(const T* s, T* out) const {
@@ -160,15 +183,15 @@ void CoefficientModel::evaluate(const T* s, T* out) const {
   Eigen::Matrix<T, 3, 1> cf, cm;
   T cdi;
   if (unit_.forces == aero::ForceModel::linear) {
-    cf = gf_.cast<T>() * c;
-    cm = gm_.cast<T>() * c;
-    const Eigen::Matrix<T, 3, 1> ce = ge_.cast<T>() * c;
+    cf = apply3(gf_, c);
+    cm = apply3(gm_, c);
+    const Eigen::Matrix<T, 3, 1> ce = apply3(ge_, c);
     const T w[3] = {cos(alpha) * cos(beta), -sin(beta), sin(alpha) * cos(beta)};
-    cdi = mach_ < 1.0 ? T((c.transpose() * h_.cast<T>() * c)(0, 0)) : T(w[0] * ce(0) + w[1] * ce(1) + w[2] * ce(2));
+    cdi = mach_ < 1.0 ? quadratic(h_, c) : T(w[0] * ce(0) + w[1] * ce(1) + w[2] * ce(2));
   } else {
     for (int i = 0; i < 3; ++i) {
-      cf(i) = (c.transpose() * q_.force[i].cast<T>() * c)(0, 0);
-      cm(i) = (c.transpose() * q_.moment[i].cast<T>() * c)(0, 0);
+      cf(i) = quadratic(q_.force[i], c);
+      cm(i) = quadratic(q_.moment[i], c);
     }
     // Drag along the x stability axis (as AVL), cos(alpha) aft and sin(alpha) up.
     cdi = cf(0) * cos(alpha) + cf(2) * sin(alpha);

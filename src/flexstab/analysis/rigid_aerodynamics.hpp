@@ -75,6 +75,9 @@ struct UnitSolutions {
   aero::ForceModel forces = aero::ForceModel::vortex;
   std::shared_ptr<const aero::VortexElements> elements;  ///< vortex model: the force points
   Eigen::MatrixXd velocity;  ///< vortex model: 3 P x k at elements' points, divided by V
+  /// A last column that is not driven by the state but always present (weight 1): the
+  /// reference part of an elastic airplane linearized about a state (analysis::StaticElastic).
+  bool offset = false;
 };
 
 /// Coefficients and derivatives of a linear pressure model: dCp = U c(state), U the

@@ -16,7 +16,15 @@ AeroelasticOperators::AeroelasticOperators(const RigidAerodynamics& r, const str
   if (!W.allFinite()) throw AnalysisError("elastic-incidence solution has non-finite values");
   Q = L * W;
   P = L * r.unit_dcp();
-  if (r.force_model() == aero::ForceModel::vortex) VW = r.induced_velocity(W);
+  if (r.force_model() == aero::ForceModel::vortex) {
+    VW = r.induced_velocity(W);
+    const Eigen::Index n = static_cast<Eigen::Index>(r.panels().size());
+    // Sparse: a beam spline moves each panel with the DOFs of one element.
+    const double f = r.reference().sref * length_scale * length_scale;
+    const Eigen::MatrixXd lt = f * c.translation.transpose();
+    LT = lt.sparseView(0.0, 0.0);
+    (void)n;
+  }
 }
 
 double divergence_pressure(const AeroelasticOperators& ops, const Eigen::MatrixXd& G) {
@@ -37,7 +45,7 @@ double divergence_pressure(const AeroelasticOperators& ops, const Eigen::MatrixX
 }
 
 StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::MatrixXd& G, double q,
-                             std::optional<double> divergence)
+                             std::optional<double> divergence, const ElasticReference& reference)
     : CoefficientModel(ops.rigid.panels(), ops.rigid.reference(), ops.rigid.mach(), ops.rigid.cdp()),
       q_(q),
       q_divergence_(divergence ? *divergence : divergence_pressure(ops, G)) {
@@ -47,13 +55,59 @@ StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::Matri
                                     "pressure q_D = {:.6g} Pa (Mach {}): no static-elastic equilibrium",
                                     q, q_divergence_, ops.rigid.mach()));
   const Eigen::Index n = G.rows();
-  const Eigen::MatrixXd K = Eigen::MatrixXd::Identity(n, n) - q * G * ops.Q;
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
-  unit_deflection_ = lu.solve(q * G * ops.P);
+  const UnitSolutions& rigid = ops.rigid.unit_solutions();
+  if (rigid.forces == aero::ForceModel::linear) {
+    const Eigen::MatrixXd K = Eigen::MatrixXd::Identity(n, n) - q * G * ops.Q;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
+    unit_deflection_ = lu.solve(q * G * ops.P);
+    if (!unit_deflection_.allFinite()) throw AnalysisError("static-elastic solution has non-finite values");
+    UnitSolutions u = rigid;
+    u.dcp += ops.W * unit_deflection_;
+    set_unit_solutions(std::move(u));
+    set_increments(ops.rigid.increments());
+    return;
+  }
+  // Vortex forces: columns [rigid unit solutions | unit DOFs], state z = (c0, d).
+  const Eigen::Index k = rigid.dcp.cols();
+  Eigen::MatrixXd dcp(rigid.dcp.rows(), k + n), vel(rigid.velocity.rows(), k + n);
+  dcp << rigid.dcp, ops.W;
+  vel << rigid.velocity, ops.VW;
+  const Eigen::Vector3d about = reference.rates_about.value_or(ops.rigid.reference().point);
+  const Eigen::VectorXd c0 = moved_combination(ops.rigid.combination(reference.state), ops.rigid.reference().point - about);
+  const auto& ps = ops.rigid.panels();
+  const auto& ref = ops.rigid.reference();
+  const auto& el = *rigid.elements;
+  Eigen::VectorXd z(k + n);
+  z.head(k) = c0;
+  // Start from the linear-load-map solution, then Newton on d - q G F(c0, d) = 0.
+  z.tail(n) = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - q * G * ops.Q).solve(q * G * ops.P * c0);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::MatrixXd Jn;
+  for (iterations_ = 1;; ++iterations_) {
+    const aero::PanelForceJacobian pj = aero::vortex_panel_force_jacobian(ps, el, ref, ops.rigid.mach(), dcp, vel, z);
+    const Eigen::VectorXd F = ops.LT * pj.force;
+    Jn = ops.LT * pj.jacobian;
+    lu.compute(Eigen::MatrixXd::Identity(n, n) - q * G * Jn.rightCols(n));
+    const Eigen::VectorXd step = lu.solve(q * G * F - z.tail(n));
+    z.tail(n) += step;
+    if (!z.allFinite()) throw AnalysisError("static-elastic reference equilibrium has non-finite values");
+    if (step.norm() <= 1e-12 * std::max(z.tail(n).norm(), 1e-300)) break;
+    if (iterations_ >= 30)
+      throw AnalysisError(fmt::format("static-elastic equilibrium with vortex forces did not converge in 30 Newton "
+                                      "iterations at q = {:.6g} Pa (q_D = {:.6g} Pa)", q, q_divergence_));
+  }
+  // Linear about the reference: d = d0 + X (c - c0).
+  const Eigen::MatrixXd X = lu.solve(q * G * Jn.leftCols(k));
+  const Eigen::VectorXd d0 = z.tail(n) - X * c0;
+  unit_deflection_.resize(n, k + 1);
+  unit_deflection_ << X, d0;
   if (!unit_deflection_.allFinite()) throw AnalysisError("static-elastic solution has non-finite values");
-  UnitSolutions u = ops.rigid.unit_solutions();
-  u.dcp += ops.W * unit_deflection_;
-  if (u.forces == aero::ForceModel::vortex) u.velocity += ops.VW * unit_deflection_;
+  UnitSolutions u = rigid;
+  u.offset = true;
+  u.dcp.resize(dcp.rows(), k + 1);
+  u.dcp << rigid.dcp + ops.W * X, ops.W * d0;
+  u.velocity.resize(vel.rows(), k + 1);
+  u.velocity << rigid.velocity + ops.VW * X, ops.VW * d0;
   set_unit_solutions(std::move(u));
   set_increments(ops.rigid.increments());
 }

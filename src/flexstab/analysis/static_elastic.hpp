@@ -19,6 +19,7 @@
 // Aeroelasticity, 1955, sec. 8-2: the static-elastic eigenproblem).
 #pragma once
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <limits>
 #include <optional>
 
@@ -37,30 +38,54 @@ struct AeroelasticOperators {
   Eigen::MatrixXd Q;  ///< dofs x dofs: nodal loads per unit q and unit DOF (L W)
   Eigen::MatrixXd P;  ///< dofs x unit columns: nodal loads per unit q of each rigid unit solution
   Eigen::MatrixXd VW; ///< vortex forces: induced velocity at the force points per unit DOF (3 P x dofs)
+  /// Vortex forces: nodal loads (N, N m) per unit q of a force coefficient (per Sref) acting
+  /// at each panel's centroid, dofs x 3 n (the transpose of the spline's translation map).
+  Eigen::SparseMatrix<double> LT;
 };
 
 /// The divergence dynamic pressure (Pa) for flexibility G; +infinity when I - q G Q is
 /// regular for every q > 0.
 double divergence_pressure(const AeroelasticOperators& ops, const Eigen::MatrixXd& G);
 
+/// The state an elastic airplane with vortex forces is linearized about: the flight
+/// condition and the point its rates are taken about (the moment reference of the model
+/// that will use it; the c.g. in a run).
+struct ElasticReference {
+  FlightCondition state;
+  std::optional<Eigen::Vector3d> rates_about;  ///< none: the aerodynamic reference point
+};
+
 /// The static-elastic airplane at dynamic pressure q (Pa) with flexibility G.
+///
+/// Linear forces: the load map is linear and so is the airplane (docs/theory.md).
+/// Vortex forces: the loads are quadratic in the pressures and velocities, so the
+/// equilibrium d = q G F(c, d) is solved (Newton) at the reference state c0, and the
+/// airplane is linear about it: d = d0 + X (c - c0), X = (I - q G dF/dd)^-1 q G dF/dc, the
+/// load map being the vortex forces linearized there. Its pressures are affine in c
+/// (UnitSolutions::offset). At a reference without lift the linearized load map is the
+/// linear one; the divergence pressure is that of the linear map (the unloaded state).
 class StaticElastic : public CoefficientModel {
  public:
   /// AnalysisError, naming q_D, when q is at or beyond the divergence dynamic pressure.
   /// `divergence`: q_D of (ops, G) when already known (it does not depend on q; a sweep
   /// computes it once per Mach number and support instead of once per case).
+  /// `reference`: the state of the linearization (vortex forces; default: zero angles,
+  /// rates and controls).
   StaticElastic(const AeroelasticOperators& ops, const Eigen::MatrixXd& G, double q,
-                std::optional<double> divergence = std::nullopt);
+                std::optional<double> divergence = std::nullopt, const ElasticReference& reference = {});
 
   double dynamic_pressure() const { return q_; }
   double divergence() const { return q_divergence_; }
+  /// Newton iterations of the reference equilibrium (vortex forces; 0 for linear forces).
+  int iterations() const { return iterations_; }
   /// Structural deflection (model DOFs, m and rad) of a flight condition.
   Eigen::VectorXd deflection(const FlightCondition& fc) const { return unit_deflection_ * combination(fc); }
   const Eigen::MatrixXd& unit_deflection() const { return unit_deflection_; }
 
  private:
   double q_, q_divergence_;
-  Eigen::MatrixXd unit_deflection_;  ///< dofs x unit columns
+  int iterations_ = 0;
+  Eigen::MatrixXd unit_deflection_;  ///< dofs x unit columns (+ the offset column)
 };
 
 }  // namespace flexstab::analysis

@@ -1,5 +1,7 @@
 #include "flexstab/parallel/thread_policy.hpp"
 
+#include <Eigen/Core>
+
 #include <omp.h>
 #include <unistd.h>
 
@@ -45,5 +47,7 @@ BlasThreadPolicy apply_blas_thread_policy(const Communicator& comm) {
   }
   return p;
 }
+
+void apply_eigen_thread_policy() { Eigen::setNbThreads(1); }
 
 }  // namespace flexstab::parallel

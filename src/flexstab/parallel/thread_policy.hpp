@@ -38,4 +38,12 @@ int blas_threads_for(int ranks_on_node, int omp_threads, int cores, bool user_se
 /// MpiSession and before the first BLAS call; drivers/main.cpp is the place.
 BlasThreadPolicy apply_blas_thread_policy(const Communicator& comm);
 
+/// Eigen's own matrix products run on one thread. Why: they are the small products of the
+/// structural space and of the force model (hundreds of columns), called many times per
+/// condition; Eigen's OpenMP team costs more than it gives there, and on a busy node its
+/// threads spin (measured: the flexible transport run 4 s serial against 26 s with 2 OpenMP
+/// threads on a loaded 2-core machine). The large dense work goes through ScaLAPACK/BLAS
+/// and the influence kernels keep their own OpenMP loops.
+void apply_eigen_thread_policy();
+
 }  // namespace flexstab::parallel
