@@ -1,13 +1,20 @@
-// flexstab aero GEOMETRY.avl --mach M --alpha DEG [...]: rigid coefficients and derivatives.
+// flexstab aero GEOMETRY.avl --mach M --alpha DEG [...]: rigid coefficients and derivatives,
+// as a table, JSON or AVL's stability-derivative layout; with --error-estimate the same
+// analysis at half and a quarter of the panel counts gives the Richardson-extrapolated
+// values and the estimated error of this paneling (analysis/error_estimate.hpp).
 #include <iostream>
 #include <numbers>
 
 #include "drivers/commands.hpp"
+#include "flexstab/analysis/error_estimate.hpp"
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
+#include "flexstab/core/error.hpp"
 #include "flexstab/geometry/panel_set.hpp"
+#include "flexstab/io/avl_report.hpp"
 #include "flexstab/io/derivative_report.hpp"
+#include "flexstab/io/error_estimate_report.hpp"
 
 namespace flexstab::drivers {
 
@@ -16,8 +23,30 @@ struct AeroArgs {
   std::string geometry;
   double mach = -1, alpha = 0, beta = 0, p = 0, q = 0, r = 0;
   std::vector<std::string> controls;
-  bool json = false, full_span = false, skip_bodies = false, linear_forces = false;
+  bool json = false, full_span = false, skip_bodies = false, linear_forces = false, error_estimate = false;
+  std::string format;
   double refine = 1.0, cp_fraction = -1;
+};
+
+/// The output format of --format and --json, checked: table (default), json or avl.
+std::string output_format(const AeroArgs& a) {
+  if (!a.format.empty() && a.format != "table" && a.format != "json" && a.format != "avl")
+    throw InputError("--format", 0, "format", "table, json or avl", "'" + a.format + "'");
+  if (a.json && !a.format.empty() && a.format != "json")
+    throw InputError("--format", 0, "format", "json with --json (the same thing) or no --json",
+                     "--json and --format " + a.format);
+  const std::string f = a.json ? "json" : (a.format.empty() ? "table" : a.format);
+  if (a.error_estimate && f == "avl")
+    throw InputError("--error-estimate", 0, "error-estimate", "--format table or json (the AVL layout has no place for it)",
+                     "--format avl");
+  return f;
+}
+
+/// One paneling's rigid analysis.
+struct Level {
+  geometry::PanelSet panels;
+  std::unique_ptr<analysis::RigidAerodynamics> aero;
+  analysis::StabilityResult result;
 };
 }  // namespace
 
@@ -35,34 +64,65 @@ void add_aero_command(CLI::App& app, Action& action) {
   cmd->add_option("--control", args->controls, "control deflection NAME=DEG (repeatable)");
   cmd->add_option("--refine", args->refine, "multiply every Nchord and Nspan by this factor");
   cmd->add_option("--cp-fraction", args->cp_fraction, "control-point chord fraction of each panel");
-  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->add_option("--format", args->format,
+                  "table (default), json (as --json) or avl (AVL 3.32's stability-derivative layout and units)");
+  cmd->add_flag("--json", args->json, "print one JSON object (--format json)");
+  cmd->add_flag("--error-estimate", args->error_estimate,
+                "also solve at half and a quarter of the panel counts: Richardson-extrapolated values, "
+                "estimated error of this paneling, observed order");
   cmd->add_flag("--full-span", args->full_span, "solve the whole span (no symmetry split)");
   cmd->add_flag("--skip-bodies", args->skip_bodies, "skip BODY blocks with a warning");
   cmd->add_flag("--linear-forces", args->linear_forces,
                 "FLEXSTAB's linear pressure-times-normal forces instead of the vortex (Kutta-Joukowski) forces");
   cmd->callback([&action, args] {
     action = [args]() {
+      const std::string format = output_format(*args);
+      if (!(args->refine > 0)) throw InputError("--refine", 0, "refine", "a positive factor", std::to_string(args->refine));
       const auto geo = load_geometry(args->geometry, args->skip_bodies);
       const double mach = command_mach(args->mach, geo);
-      geometry::PanelingOptions popt;
-      popt.refine = args->refine;
-      popt.cp_chord_fraction = args->cp_fraction > 0 ? args->cp_fraction : config::default_cp_fraction(mach);
-      const auto panels = geometry::build_panels(geo, popt);
       const aero::Reference ref = config::reference_of(geo);
       aero::AicOptions aopt;
       aopt.symmetry = args->full_span ? aero::SymmetryMode::Full : aero::SymmetryMode::Automatic;
-      const analysis::RigidAerodynamics aero(panels, ref, mach, geo.cdp, aopt, {},
-                                            args->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex);
       const double deg = std::numbers::pi / 180.0;
-      analysis::FlightCondition fc{args->alpha * deg, args->beta * deg, args->p, args->q, args->r, {}};
-      fc.delta = config::parse_control_settings(args->controls, panels.control_names, "--control");
-      const auto result = aero.analyse(fc);
-      io::RunInfo info{geo.file, geo.title, mach, panels.size(), aero.aic().system_sizes(),
+      auto solve = [&](double refine) {
+        auto l = std::make_unique<Level>();
+        geometry::PanelingOptions popt;
+        popt.refine = refine;
+        popt.cp_chord_fraction = args->cp_fraction > 0 ? args->cp_fraction : config::default_cp_fraction(mach);
+        l->panels = geometry::build_panels(geo, popt);
+        l->aero = std::make_unique<analysis::RigidAerodynamics>(
+            l->panels, ref, mach, geo.cdp, aopt, aero::AeroCorrections{},
+            args->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex);
+        analysis::FlightCondition fc{args->alpha * deg, args->beta * deg, args->p, args->q, args->r, {}};
+        fc.delta = config::parse_control_settings(args->controls, l->panels.control_names, "--control");
+        l->result = l->aero->analyse(fc);
+        return l;
+      };
+      const auto fine = solve(args->refine);
+      const auto& result = fine->result;
+      const auto& aero = *fine->aero;
+      std::optional<analysis::ErrorEstimate> estimate;
+      if (args->error_estimate)
+        estimate = analysis::estimate_paneling_error(args->refine, [&](double refine) {
+          if (refine == args->refine) return std::make_pair(fine->panels.size(), analysis::stability_values(result, ref.cref));
+          const auto l = solve(refine);
+          return std::make_pair(l->panels.size(), analysis::stability_values(l->result, ref.cref));
+        });
+      io::RunInfo info{geo.file, geo.title, mach, fine->panels.size(), aero.aic().system_sizes(),
                        aero.aic().uses_symmetry()};
-      if (args->json)
-        std::cout << io::stability_json(result, aero, info).dump(2) << "\n";
-      else
+      if (format == "json") {
+        auto j = io::stability_json(result, aero, info);
+        if (estimate) {
+          j["error_estimate"] = io::error_estimate_json(*estimate);
+          j["error_estimate_levels"] = io::error_estimate_levels_json(*estimate);
+        }
+        std::cout << j.dump(2) << "\n";
+      } else if (format == "avl") {
+        std::cout << io::avl_stability_file(result, aero, info);
+      } else {
         std::cout << io::stability_table(result, aero, info);
+        if (estimate) std::cout << io::error_estimate_table(*estimate, result.derivatives.inputs);
+      }
       return 0;
     };
   });

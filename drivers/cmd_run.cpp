@@ -1,7 +1,9 @@
 // flexstab run CASE.yaml: every flight condition of a case. Rigid aerodynamics always; with
 // a mass model and air data, trim, static stability and dynamic stability; with a
 // structure, the static-elastic free-free and fixed-free columns beside the rigid one.
-// Writes results.h5 (+ structure.xdmf), summary.json and report.txt.
+// Writes results.h5 (+ structure.xdmf), summary.json and report.txt. With
+// paneling.error_estimate the report and summary.json also carry the Richardson estimate of
+// every figure of the rigid table and of the SD&SS columns (drivers/case_error_estimate.hpp).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include <numbers>
 
 #include "drivers/case_analysis.hpp"
+#include "drivers/case_error_estimate.hpp"
 #include "drivers/commands.hpp"
 #include "flexstab/analysis/flight_analysis.hpp"
 #include "flexstab/analysis/static_elastic.hpp"
@@ -18,6 +21,7 @@
 #include "flexstab/core/error.hpp"
 #include "flexstab/io/case_results.hpp"
 #include "flexstab/io/derivative_report.hpp"
+#include "flexstab/io/error_estimate_report.hpp"
 #include "flexstab/io/sdss_report.hpp"
 #include "flexstab/io/structure_results.hpp"
 #include "flexstab/structure/flexibility.hpp"
@@ -38,6 +42,8 @@ void add_run_command(CLI::App& app, Action& action) {
         for (const auto& w : c.structure->warnings) std::cerr << "flexstab: warning: structure: " << w << "\n";
       CaseAnalysis analysis(c);
       const Flexible* flex = analysis.flexible();
+      std::unique_ptr<CaseErrorEstimate> estimates;
+      if (c.error_estimate) estimates = std::make_unique<CaseErrorEstimate>(c);
       std::vector<io::ConditionResult> results;
       nlohmann::json summary = nlohmann::json::array();
       std::string report;
@@ -56,10 +62,28 @@ void add_run_command(CLI::App& app, Action& action) {
                          aero.aic().uses_symmetry()};
         auto j = io::stability_json(r.stability, aero, info);
         j["name"] = ci.name;
-        report += "=== condition " + ci.name + " ===\n" + io::stability_table(r.stability, aero, info) + "\n";
+        report += "=== condition " + ci.name + " ===\n" + io::stability_table(r.stability, aero, info);
+        std::optional<ConditionEstimate> est;
+        if (estimates) {
+          est = estimates->estimate(ci, ca, r.stability, aero.panels().size());
+          j["error_estimate"] = io::error_estimate_json(est->given);
+          j["error_estimate_levels"] = io::error_estimate_levels_json(est->given);
+          report += io::error_estimate_table(est->given, r.stability.derivatives.inputs);
+        }
+        report += "\n";
         if (!ca.columns.empty()) {
           j["sdss"] = io::sdss_json(ca.header, ca.columns, ca.elastic);
-          report += io::sdss_table(ca.header, ca.columns, ca.elastic) + "\n";
+          report += io::sdss_table(ca.header, ca.columns, ca.elastic);
+          if (est) {
+            std::vector<std::string> names;
+            for (std::size_t k = 0; k < ca.columns.size(); ++k) {
+              names.push_back(ca.columns[k].name);
+              j["sdss"]["columns"][k]["error_estimate"] = io::error_estimate_json(est->columns[k]);
+              j["sdss"]["columns"][k]["error_estimate_levels"] = io::error_estimate_levels_json(est->columns[k]);
+            }
+            report += io::column_estimate_table(names, est->columns);
+          }
+          report += "\n";
           r.columns = ca.columns;
           r.deflection_free_free = ca.deflection_free_free;
           r.deflection_fixed_free = ca.deflection_fixed_free;

@@ -133,6 +133,9 @@ void add_sweep_command(CLI::App& app, Action& action) {
       const auto c = config::read_case(a->file);
       if (world.rank() == 0)
         for (const auto& w : c.geometry.warnings) std::cerr << "flexstab: warning: " << w << "\n";
+      if (world.rank() == 0 && c.error_estimate)
+        std::cerr << "flexstab: warning: " << c.file
+                  << ": paneling.error_estimate is honoured by `flexstab run` only; the sweep has no estimates\n";
       // What is already in the file (rank 0 reads, everyone learns).
       std::string done_text;
       rank0_then_share(world, [&] {

@@ -367,7 +367,8 @@ CaseInput read_case(const std::string& path) {
   if (c.title.empty()) c.title = c.geometry.title;
   if (top.has("paneling")) {
     const Node p = top["paneling"];
-    p.only({"refine", "cp_chord_fraction"});
+    p.only({"refine", "cp_chord_fraction", "error_estimate"});
+    c.error_estimate = p.has("error_estimate") && p["error_estimate"].flag();
     c.refine = p.number_or("refine", 1.0);
     if (!(c.refine > 0)) p["refine"].fail("a positive factor", p["refine"].found());
     if (p.has("cp_chord_fraction")) {
@@ -390,6 +391,19 @@ CaseInput read_case(const std::string& path) {
   if (top.has("structure")) c.structure = read_structure(c.file, top["structure"].node, c.units);
   if (top.has("mass")) c.mass = read_mass(top["mass"], c.units);
   if (top.has("corrections")) read_corrections(top["corrections"], base, c);
+  if (c.error_estimate) {
+    // The coarser panelings of the estimate have other panels: corrections given panel by
+    // panel belong to this paneling only.
+    std::string per_panel;
+    if (c.corrections.panel_factor.size()) per_panel = "corrections.incidence_factor_file";
+    else if (c.corrections.pressure_increment.size()) per_panel = "corrections.pressure_file";
+    else if (!c.corrections.aic.empty()) per_panel = "corrections.aic";
+    if (!per_panel.empty())
+      top["paneling"]["error_estimate"].fail(
+          "a case without per-panel corrections (incidence_factor_file, pressure_file, aic name panels of this "
+          "paneling only, not of the coarser ones of the estimate)",
+          per_panel);
+  }
   if (top.has("nonlinear")) {
     // Trim option 2's table: alpha in degrees, increasing; any of CL, CD, Cm beside it.
     const Node t = top["nonlinear"];

@@ -74,6 +74,9 @@ struct CaseInput {
   analysis::NonlinearTable nonlinear;
   double refine = 1.0;
   std::optional<double> cp_chord_fraction;
+  /// paneling.error_estimate: `flexstab run` also analyses the case at refine/2 and
+  /// refine/4 for the Richardson error estimate of every figure (analysis/error_estimate.hpp).
+  bool error_estimate = false;
   bool full_span = false;
   /// solution.forces: vortex (default) or linear (FLEXSTAB's pressure-times-normal forces).
   aero::ForceModel forces = aero::ForceModel::vortex;

@@ -71,8 +71,13 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
                    info.symmetric_solution ? "symmetric + antisymmetric halves" : "full span");
   s += fmt::format("  Mach {:.4f}   alpha {:.4f} deg   beta {:.4f} deg\n", info.mach,
                    r.condition.alpha * kDeg, r.condition.beta * kDeg);
-  s += fmt::format("  Sref {:.5g}   Cref {:.5g}   Bref {:.5g}   Xref {:.5g}\n\n", ref.sref, ref.cref,
+  s += fmt::format("  Sref {:.5g}   Cref {:.5g}   Bref {:.5g}   Xref {:.5g}\n", ref.sref, ref.cref,
                    ref.bref, ref.point.x());
+  // Units and axes said plainly, once, where every number below is read.
+  s += "  axes: stability axes (x forward along the wind projected on the symmetry plane, y right, z down);\n"
+       "        Cl > 0 right wing down, Cm > 0 nose up, Cn > 0 nose right; beta > 0 wind from the right\n";
+  s += "  units: coefficients on Sref (Cl, Cn also on Bref, Cm on Cref), moments about Xref;\n"
+       "         every derivative per radian (controls per radian of deflection); rates p b/2V, q c/2V, r b/2V\n\n";
   s += fmt::format("  forces {}\n",
                    aero.force_model() == aero::ForceModel::vortex
                        ? "vortex (Kutta-Joukowski on the panels' vorticity, local velocity; CDi near field)"
