@@ -1,0 +1,41 @@
+// A small reader of AVL's stability-derivative file (OPER command ST, SUBROUTINE DERMATS of
+// aoutput.f) and of flexstab's `aero --format avl`, which prints the same layout: every
+// "NAME = value" on a line, split into the total-forces part and the part after
+// "Stability-axis derivatives...". Lines starting with '#' in the first column are
+// flexstab's header (AVL's own "     # Surfaces" lines are indented) and are skipped. The
+// spiral-stability line "Clb Cnr / Clr Cnb  = v" is read as the key "Clb Cnr / Clr Cnb".
+#pragma once
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace flexstab::support {
+
+struct AvlStFile {
+  std::map<std::string, double> totals;       ///< before "Stability-axis derivatives..."
+  std::map<std::string, double> derivatives;  ///< after it: CLa ... Cnd3, CDffd1, ed1, Xnp, spiral
+};
+
+inline AvlStFile read_avl_st(const std::string& text) {
+  AvlStFile f;
+  std::istringstream in(text);
+  std::string line;
+  bool after = false;
+  static const std::regex pair(R"(([A-Za-z][A-Za-z0-9'/]*)\s*=\s*([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?))");
+  static const std::string spiral = "Clb Cnr / Clr Cnb";
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '#') continue;
+    if (line.find("Stability-axis derivatives") != std::string::npos) after = true;
+    auto& into = after ? f.derivatives : f.totals;
+    if (const auto at = line.find(spiral); at != std::string::npos) {
+      into[spiral] = std::stod(line.substr(line.find('=', at) + 1));
+      continue;
+    }
+    for (std::sregex_iterator it(line.begin(), line.end(), pair), end; it != end; ++it)
+      into.emplace((*it)[1].str(), std::stod((*it)[2].str()));
+  }
+  return f;
+}
+
+}  // namespace flexstab::support
