@@ -200,3 +200,21 @@ conditions:)");
   // A grid that is not in the model names its line and field.
   expect_error(replace(text, "grids: [11, 12, 13, 14]", "grids: [11, 12, 13, 99]"), "splines[0].grids[3]", 19);
 }
+
+TEST(CaseReader, ErrorEstimateIsOptInAndRefusesPerPanelCorrections) {
+  EXPECT_FALSE(config::read_case(write_case("plain.yaml", kInline)).error_estimate);
+  const std::string with = replace(kInline, "conditions:", "paneling: {refine: 2, error_estimate: true}\nconditions:");
+  const auto c = config::read_case(write_case("estimate.yaml", with));
+  EXPECT_TRUE(c.error_estimate);
+  EXPECT_EQ(c.refine, 2.0);
+  // A pressure increment per panel belongs to this paneling only (line 15: paneling).
+  const std::string csv = (fs::temp_directory_path() / "flexstab-case-tests" / "dcp.csv").string();
+  {
+    std::ofstream out(csv);
+    for (int i = 0; i < 96; ++i) out << "0.01\n";
+  }
+  expect_error(replace(with, "conditions:", "corrections: {pressure_file: " + csv + "}\nconditions:"),
+               "case.paneling.error_estimate", 15);
+  expect_error(replace(kInline, "conditions:", "paneling: {error_estimate: maybe}\nconditions:"),
+               "case.paneling.error_estimate", 15);
+}

@@ -11,6 +11,7 @@
 
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
 #include "flexstab/config/avl_reader.hpp"
+#include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/geometry/panel_set.hpp"
 
@@ -262,4 +263,91 @@ TEST(RunCommand, PlateSplineNamingAMissingGridIsAnInputError) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("case.yaml:18: case.structure.splines[0].grids[3]: expected a GRID id of the deck, found '999'"),
             std::string::npos) << r.output;
+}
+
+TEST(RunCommand, ErrorEstimateInSummaryIsTheLibrarysPanelingsCombined) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // The straight wing with air data (an SD&SS rigid column, not trimmed) and the estimate.
+  const fs::path dir = fresh_dir("flexstab-run-error-estimate");
+  const Ran r = run_case(dir, std::string(kStraightWing) + "paneling: {error_estimate: true}\nconditions:\n"
+                                  "  - {name: c, mach: 0.3, alpha: 2.0, dynamic_pressure: 1000}\n");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto s = nlohmann::json::parse(std::ifstream(dir / "summary.json"))["conditions"][0];
+  // The library at refine 1, 1/2, 1/4 of the same case.
+  const auto c = config::read_case((dir / "case.yaml").string());
+  std::vector<analysis::StabilityResult> level;
+  std::vector<std::size_t> panels;
+  for (const double refine : {1.0, 0.5, 0.25}) {
+    geometry::PanelingOptions popt;
+    popt.refine = refine;
+    popt.cp_chord_fraction = config::default_cp_fraction(0.3);
+    const auto ps = geometry::build_panels(c.geometry, popt);
+    const analysis::RigidAerodynamics a(ps, config::reference_of(c.geometry), 0.3, c.geometry.cdp);
+    analysis::FlightCondition fc;
+    fc.alpha = 2.0 * std::numbers::pi / 180;
+    level.push_back(a.analyse(fc));
+    panels.push_back(ps.size());
+  }
+  EXPECT_EQ(s["error_estimate_levels"]["panels"].get<std::vector<std::size_t>>(), panels);
+  const auto& column = s["sdss"]["columns"][0];
+  ASSERT_EQ(column["name"], "rigid");
+  for (const auto* e : {&s["error_estimate"], &column["error_estimate"]})
+    for (const auto& [name, out, in] :
+         {std::tuple{"CL_alpha", "CL", "alpha"}, {"Cm_alpha", "Cm", "alpha"}, {"Cl_p", "Cl", "p"}, {"Cn_r", "Cn", "r"}}) {
+      SCOPED_TRACE(name);
+      const double f = level[0].derivatives.get(out, in), co = level[1].derivatives.get(out, in),
+                   cc = level[2].derivatives.get(out, in);
+      const auto& q = (*e)[name];
+      EXPECT_NEAR(q["value"].get<double>(), f, 1e-12);
+      EXPECT_NEAR(q["extrapolated"].get<double>(), 2 * f - co, 1e-12);
+      EXPECT_NEAR(q["error"].get<double>(), f - co, 1e-12);
+      EXPECT_NEAR(q["observed_order"].get<double>(), std::log2((cc - co) / (co - f)), 1e-9);
+    }
+  EXPECT_NEAR(s["error_estimate"]["CL"]["extrapolated"].get<double>(),
+              2 * level[0].coefficients.CL - level[1].coefficients.CL, 1e-12);
+  EXPECT_NEAR(column["error_estimate"]["neutral_point"]["extrapolated"].get<double>(), 2 * *level[0].x_np - *level[1].x_np,
+              1e-12);
+  // The report carries both blocks.
+  std::ifstream rin(dir / "report.txt");
+  const std::string report(std::istreambuf_iterator<char>(rin), {});
+  std::size_t blocks = 0;
+  for (auto at = report.find("ERROR ESTIMATE OF THIS PANELING"); at != std::string::npos;
+       at = report.find("ERROR ESTIMATE OF THIS PANELING", at + 1))
+    ++blocks;
+  EXPECT_EQ(blocks, 2u);
+}
+
+TEST(RunCommand, ErrorEstimateOfAFlexibleCaseCoversEveryColumn) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  const fs::path dir = fresh_dir("flexstab-run-error-estimate-flexible");
+  std::string yaml = straight_wing("  - {name: slow, mach: 0.3, alpha: 1.0, dynamic_pressure: 500}\n");
+  yaml.replace(yaml.find("structure:"), 0, "paneling: {error_estimate: true}\n");
+  const Ran r = run_case(dir, yaml);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto cols = nlohmann::json::parse(std::ifstream(dir / "summary.json"))["conditions"][0]["sdss"]["columns"];
+  ASSERT_EQ(cols.size(), 3u);
+  for (const auto& col : cols) {
+    SCOPED_TRACE(col["name"].get<std::string>());
+    const auto& q = col["error_estimate"]["CL_alpha"];
+    EXPECT_DOUBLE_EQ(q["value"].get<double>(), col["derivatives"]["CL_alpha"].get<double>());
+    EXPECT_NEAR(q["extrapolated"].get<double>() - q["value"].get<double>(), q["error"].get<double>(), 1e-14);
+    // The elastic wing loses lift slope as the panels refine, as the rigid one does.
+    EXPECT_LT(q["error"].get<double>(), 0.0);
+    EXPECT_TRUE(col["error_estimate"].contains("static_margin") || !col["static_stability"]["static_margin"].is_number());
+    EXPECT_EQ(col["error_estimate_levels"]["refine"], nlohmann::json({1.0, 0.5, 0.25}));
+  }
+  EXPECT_EQ(r.output.find("nan"), std::string::npos);
+}
+
+TEST(RunCommand, ErrorEstimateWithPerPanelCorrectionsIsAnInputError) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  const fs::path dir = fresh_dir("flexstab-run-error-estimate-corrections");
+  const Ran r = run_case(dir, std::string(kStraightWing) + "paneling:\n  error_estimate: true\n"
+                                  "corrections:\n  aic:\n    - {row: 1, col: 2, value: 0.1, mode: add}\n"
+                                  "conditions:\n  - {name: c, mach: 0.3, alpha: 2.0}\n");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("case.yaml:15: case.paneling.error_estimate: expected a case without per-panel corrections"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("found corrections.aic"), std::string::npos) << r.output;
 }

@@ -400,8 +400,8 @@ CaseInput read_case(const std::string& path) {
     else if (!c.corrections.aic.empty()) per_panel = "corrections.aic";
     if (!per_panel.empty())
       top["paneling"]["error_estimate"].fail(
-          "a case without per-panel corrections (incidence_factor_file, pressure_file, aic name panels of this "
-          "paneling only, not of the coarser ones of the estimate)",
+          "a case without per-panel corrections (incidence_factor_file, pressure_file and aic are given panel by "
+          "panel for this paneling, not for the coarser ones of the estimate)",
           per_panel);
   }
   if (top.has("nonlinear")) {
