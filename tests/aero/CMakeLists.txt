@@ -1,3 +1,4 @@
 flexstab_add_test(test_corrections SOURCES test_corrections.cpp)
 flexstab_add_test(test_aic_system SOURCES test_aic_system.cpp)
 flexstab_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp)
+flexstab_add_test(test_vortex_forces SOURCES test_vortex_forces.cpp RANKS 1 2)

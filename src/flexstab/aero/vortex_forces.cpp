@@ -246,13 +246,31 @@ VortexElements vortex_elements(const geometry::PanelSet& ps, double mach) {
   if (ps.symmetric()) {
     e.mirror.assign(e.px.size(), -1);
     for (std::size_t i = 0; i < n; ++i) e.mirror[i] = ps.mirror[i];
-    std::map<Key, int> by_point;
-    for (std::size_t p = n; p < e.px.size(); ++p) by_point[key(e.px[p], e.py[p], e.pz[p], 0.0)] = static_cast<int>(p);
+    // Points either side of a line are computed along each strip's own span axis: their
+    // mirror images agree to rounding, not bit for bit, so match within a tolerance.
+    const double cell = 1e-8 * scale;
+    auto cell_of = [&](double x, double y, double z) {
+      return std::array<long long, 3>{std::llround(x / cell), std::llround(y / cell), std::llround(z / cell)};
+    };
+    std::map<std::array<long long, 3>, std::vector<int>> by_cell;
+    for (std::size_t p = n; p < e.px.size(); ++p) by_cell[cell_of(e.px[p], e.py[p], e.pz[p])].push_back(static_cast<int>(p));
     bool complete = true;
     for (std::size_t p = n; p < e.px.size() && complete; ++p) {
-      const auto it = by_point.find(key(e.px[p], -e.py[p], e.pz[p], 0.0));
-      if (it == by_point.end()) complete = false;
-      else e.mirror[p] = it->second;
+      const auto c = cell_of(e.px[p], -e.py[p], e.pz[p]);
+      int found = -1;
+      for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+        for (long long dy = -1; dy <= 1 && found < 0; ++dy)
+          for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+            const auto it = by_cell.find({c[0] + dx, c[1] + dy, c[2] + dz});
+            if (it == by_cell.end()) continue;
+            for (int q : it->second)
+              if (std::abs(e.px[q] - e.px[p]) + std::abs(e.py[q] + e.py[p]) + std::abs(e.pz[q] - e.pz[p]) < 1e-9 * scale) {
+                found = q;
+                break;
+              }
+          }
+      if (found < 0) complete = false;
+      else e.mirror[p] = found;
     }
     if (!complete) e.mirror.clear();
   }
