@@ -189,17 +189,18 @@ TEST(VortexForces, DihedralWingLiftIsTheLinearOneToSecondOrder) {
 // Measured (docs/theory.md): rectangular A 10 cosine chord 0.07% / 0.2% / 0.3% at 80, 320,
 // 1280 panels; tapered 1.3 / 0.9 / 0.6%; elliptic (pointed tip) 1.4 / 0.8 / 0.3%.
 TEST(VortexForces, NearFieldDragEqualsTrefftzPlaneDragOnPlanarWings) {
-  struct Case { const char* name; config::AvlGeometry g; };
+  struct Case { const char* name; config::AvlGeometry g; double refine; };
   auto taper = support::rectangular_wing(7.0, 6, 10);
   taper.surfaces[0].sections[0].chord = 1.0;
   taper.surfaces[0].sections[1] = support::section(0.15, 3.5, 0.0, 0.4);
   taper.sref = 0.5 * (1.0 + 0.4) * 7.0;
-  for (const auto& c : {Case{"rectangular A 10, cosine chordwise", support::rectangular_wing(10.0, 4, 10, 1.0, 0.0)},
-                        Case{"tapered 0.4", taper}, Case{"elliptic A 10", support::elliptic_wing(10.0, 4, 10)}}) {
+  // The elliptic planform's pointed tip needs a finer start to be in the asymptotic range.
+  for (const auto& c : {Case{"rectangular A 10, cosine chordwise", support::rectangular_wing(10.0, 4, 10, 1.0, 0.0), 1.0},
+                        Case{"tapered 0.4", taper, 1.0}, Case{"elliptic A 10", support::elliptic_wing(10.0, 4, 10), 2.0}}) {
     double near[2], far[2];
     for (int level : {0, 1}) {
       geometry::PanelingOptions po;
-      po.refine = level + 1.0;
+      po.refine = c.refine * (level + 1.0);
       const auto ps = geometry::build_panels(c.g, po);
       const analysis::RigidAerodynamics a(ps, config::reference_of(c.g), 0.3);
       const auto r = a.analyse(at(4.0));
