@@ -162,7 +162,7 @@ ConditionAnalysis CaseAnalysis::analyse(const config::ConditionInput& ci) {
     const double qD = G == &flex_->free_free ? s.divergence_free_free : s.divergence_fixed_free;
     // With vortex forces the elastic airplane is linear about a state: it is linearized at
     // the condition, and again at each trimmed state (analysis::analyse_column).
-    const bool vortex = aero.force_model() == aero::ForceModel::vortex;
+    const bool vortex = aero::is_vortex(aero.force_model());
     // The last airplane linearized (vortex forces), kept for the deflection of the state.
     auto last = std::make_shared<std::optional<analysis::StaticElastic>>();
     const auto* ops = s.ops.get();

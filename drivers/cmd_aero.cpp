@@ -24,6 +24,7 @@ struct AeroArgs {
   double mach = -1, alpha = 0, beta = 0, p = 0, q = 0, r = 0;
   std::vector<std::string> controls;
   bool json = false, full_span = false, skip_bodies = false, linear_forces = false, error_estimate = false;
+  std::string forces = "vortex";
   std::string format;
   double refine = 1.0, cp_fraction = -1;
 };
@@ -72,11 +73,18 @@ void add_aero_command(CLI::App& app, Action& action) {
                 "estimated error of this paneling, observed order");
   cmd->add_flag("--full-span", args->full_span, "solve the whole span (no symmetry split)");
   cmd->add_flag("--skip-bodies", args->skip_bodies, "skip BODY blocks with a warning");
-  cmd->add_flag("--linear-forces", args->linear_forces,
-                "FLEXSTAB's linear pressure-times-normal forces instead of the vortex (Kutta-Joukowski) forces");
+  cmd->add_option("--forces", args->forces,
+                  "force model: vortex (default; Kutta-Joukowski on the panels' vorticity with the local "
+                  "velocity), linear (FLEXSTAB's pressure times normal)");
+  cmd->add_flag("--linear-forces", args->linear_forces, "the same as --forces linear");
   cmd->callback([&action, args] {
     action = [args]() {
       const std::string format = output_format(*args);
+      const auto named = aero::force_model_named(args->forces);
+      if (!named) throw InputError("--forces", 0, "forces", "vortex or linear", "'" + args->forces + "'");
+      if (args->linear_forces && *named != aero::ForceModel::linear && args->forces != "vortex")
+        throw InputError("--linear-forces", 0, "forces", "one force model", "--linear-forces with --forces " + args->forces);
+      const aero::ForceModel forces = args->linear_forces ? aero::ForceModel::linear : *named;
       if (!(args->refine > 0)) throw InputError("--refine", 0, "refine", "a positive factor", std::to_string(args->refine));
       const auto geo = load_geometry(args->geometry, args->skip_bodies);
       const double mach = command_mach(args->mach, geo);
@@ -92,7 +100,7 @@ void add_aero_command(CLI::App& app, Action& action) {
         l->panels = geometry::build_panels(geo, popt);
         l->aero = std::make_unique<analysis::RigidAerodynamics>(
             l->panels, ref, mach, geo.cdp, aopt, aero::AeroCorrections{},
-            args->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex);
+            forces);
         analysis::FlightCondition fc{args->alpha * deg, args->beta * deg, args->p, args->q, args->r, {}};
         fc.delta = config::parse_control_settings(args->controls, l->panels.control_names, "--control");
         l->result = l->aero->analyse(fc);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -10,6 +11,12 @@
 namespace flexstab::aero {
 
 const char* to_string(ForceModel m) { return m == ForceModel::vortex ? "vortex" : "linear"; }
+
+std::optional<ForceModel> force_model_named(const std::string& name) {
+  for (ForceModel m : {ForceModel::vortex, ForceModel::linear})
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
 
 namespace {
 
@@ -65,59 +72,86 @@ double segment_mean_minus_point(double u0, double u1, double u_at, double A1, do
   return mean - at;
 }
 
-/// The mean-over-the-panel corrections of every loaded panel (see MeanCorrection).
-void mean_corrections(const geometry::PanelSet& ps, VortexElements& e) {
-  const std::size_t ns = ps.strips.size();
-  double scale = 1e-30;
-  for (std::size_t i = 0; i < ps.size(); ++i) scale = std::max({scale, std::abs(ps.xa[i]) + ps.ca[i], std::abs(ps.ya[i]), std::abs(ps.za[i])});
-  // Coplanar strips and their side edges in each other's span coordinate.
-  std::vector<Eigen::Vector3d> normal(ns), edge_a(ns);
-  for (std::size_t s = 0; s < ns; ++s) {
-    const auto& st = ps.strips[s];
-    normal[s] = Eigen::Vector3d(0, -st.span_axis.z(), st.span_axis.y());
-    const int p = st.first_panel;
-    edge_a[s] = Eigen::Vector3d(0, ps.ya[p], ps.za[p]);
-  }
-  constexpr double kReach = 6.0;  // in chords of panel i: beyond it the correction is < 1e-3 of the log's
-  for (std::size_t S = 0; S < ns; ++S) {
-    const auto& st = ps.strips[S];
-    if (ps.surfaces[st.surface].noload) continue;
-    const Eigen::Vector3d& sa = st.span_axis;
-    struct Near { std::size_t strip; double s_a, s_b; };
-    std::vector<Near> near;
-    for (std::size_t T = 0; T < ns; ++T) {
-      if (std::abs(normal[S].dot(normal[T])) < 1.0 - 1e-12) continue;
-      const int p = ps.strips[T].first_panel;
-      const Eigen::Vector3d a(0, ps.ya[p], ps.za[p]), b(0, ps.yb[p], ps.zb[p]);
-      if (std::abs((a - edge_a[S]).dot(normal[S])) > 1e-9 * scale) continue;
-      near.push_back({T, (a - edge_a[S]).dot(sa), (b - edge_a[S]).dot(sa)});
+/// The coplanar strips of a panel set and their bound lines, for the mean-normalwash
+/// corrections (see MeanCorrection) of a chord range at a station of any strip.
+class CoplanarLines {
+ public:
+  explicit CoplanarLines(const geometry::PanelSet& ps) : ps_(ps), normal_(ps.strips.size()), edge_a_(ps.strips.size()) {
+    for (std::size_t i = 0; i < ps.size(); ++i) scale_ = std::max({scale_, std::abs(ps.xa[i]) + ps.ca[i], std::abs(ps.ya[i]), std::abs(ps.za[i])});
+    for (std::size_t s = 0; s < ps.strips.size(); ++s) {
+      const auto& st = ps.strips[s];
+      normal_[s] = Eigen::Vector3d(0, -st.span_axis.z(), st.span_axis.y());
+      const int p = st.first_panel;
+      edge_a_[s] = Eigen::Vector3d(0, ps.ya[p], ps.za[p]);
     }
-    for (int r = 0; r < st.panel_count; ++r) {
-      const int j = st.first_panel + r;
-      const double sg = (Eigen::Vector3d(0, ps.gy[j], ps.gz[j]) - edge_a[S]).dot(sa);
-      const double le_j = ps.xa[j] + (ps.xb[j] - ps.xa[j]) * sg / st.width;
-      const double c_j = ps.ca[j] + (ps.cb[j] - ps.ca[j]) * sg / st.width;
-      const double reach = kReach * c_j;
-      for (const auto& nt : near) {
-        const double lo = std::min(nt.s_a, nt.s_b), hi = std::max(nt.s_a, nt.s_b);
-        if (std::max({0.0, lo - sg, sg - hi}) > reach) continue;
-        const auto& tt = ps.strips[nt.strip];
-        for (int i = 0; i < tt.panel_count; ++i) {
-          const int q = tt.first_panel + i;
-          for (int line = 0; line < 2; ++line) {
-            // The line through q's corners, in S's span coordinate.
-            const double xa = ps.xa[q] + (line ? ps.ca[q] : 0.0), xb = ps.xb[q] + (line ? ps.cb[q] : 0.0);
-            const double m = (xb - xa) / (nt.s_b - nt.s_a);
-            const double x_at = xa + m * (sg - nt.s_a);
-            const double u0 = le_j - x_at, u1 = u0 + c_j, u_at = ps.gx[j] - x_at;
-            const double gap = u0 > 0 ? u0 : (u1 < 0 ? -u1 : 0.0);
-            if (gap > reach || std::abs(u_at) < 1e-12 * c_j) continue;
-            e.mean_correction[j].push_back({q, line ? 1.0 : -1.0, u0, u1, u_at, lo - sg, hi - sg, m});
-          }
+  }
+  const Eigen::Vector3d& normal(std::size_t strip) const { return normal_[strip]; }
+  /// Span coordinate of (y, z) in the strip's frame (0 at its edge a).
+  double station(std::size_t S, double y, double z) const {
+    return (Eigen::Vector3d(0, y, z) - edge_a_[S]).dot(ps_.strips[S].span_axis);
+  }
+  /// The corrections for the chord [le, le + c] at station sg of strip S, the velocity
+  /// having been taken at x_at.
+  std::vector<VortexElements::MeanCorrection> at(std::size_t S, double sg, double le, double c, double x_at) {
+    std::vector<VortexElements::MeanCorrection> out;
+    const auto& near = near_of(S);
+    const double reach = kReach * c;
+    for (const auto& nt : near) {
+      const double lo = std::min(nt.s_a, nt.s_b), hi = std::max(nt.s_a, nt.s_b);
+      if (std::max({0.0, lo - sg, sg - hi}) > reach) continue;
+      const auto& tt = ps_.strips[nt.strip];
+      for (int i = 0; i < tt.panel_count; ++i) {
+        const int q = tt.first_panel + i;
+        for (int line = 0; line < 2; ++line) {
+          // The line through q's corners, in S's span coordinate.
+          const double xa = ps_.xa[q] + (line ? ps_.ca[q] : 0.0), xb = ps_.xb[q] + (line ? ps_.cb[q] : 0.0);
+          const double m = (xb - xa) / (nt.s_b - nt.s_a);
+          const double x_line = xa + m * (sg - nt.s_a);
+          const double u0 = le - x_line, u1 = u0 + c, u_at = x_at - x_line;
+          const double gap = u0 > 0 ? u0 : (u1 < 0 ? -u1 : 0.0);
+          if (gap > reach || std::abs(u_at) < 1e-12 * c) continue;
+          out.push_back({q, line ? 1.0 : -1.0, u0, u1, u_at, lo - sg, hi - sg, m});
         }
       }
     }
+    return out;
   }
+
+ private:
+  static constexpr double kReach = 6.0;  // in chords: beyond it the correction is < 1e-3 of the log's
+  struct Near { std::size_t strip; double s_a, s_b; };
+  const std::vector<Near>& near_of(std::size_t S) {
+    auto it = near_.find(S);
+    if (it != near_.end()) return it->second;
+    std::vector<Near> near;
+    const Eigen::Vector3d& sa = ps_.strips[S].span_axis;
+    for (std::size_t T = 0; T < ps_.strips.size(); ++T) {
+      if (std::abs(normal_[S].dot(normal_[T])) < 1.0 - 1e-12) continue;
+      const int p = ps_.strips[T].first_panel;
+      const Eigen::Vector3d a(0, ps_.ya[p], ps_.za[p]), b(0, ps_.yb[p], ps_.zb[p]);
+      if (std::abs((a - edge_a_[S]).dot(normal_[S])) > 1e-9 * scale_) continue;
+      near.push_back({T, (a - edge_a_[S]).dot(sa), (b - edge_a_[S]).dot(sa)});
+    }
+    return near_.emplace(S, std::move(near)).first->second;
+  }
+  const geometry::PanelSet& ps_;
+  double scale_ = 1e-30;
+  std::vector<Eigen::Vector3d> normal_, edge_a_;
+  std::map<std::size_t, std::vector<Near>> near_;
+};
+
+/// The corrections' coefficients at a Mach number (subsonic), summed per source panel.
+std::vector<std::pair<int, double>> mean_coefficients_of(const std::vector<VortexElements::MeanCorrection>& list,
+                                                         double beta) {
+  std::map<int, double> sum;
+  for (const auto& mc : list) {
+    // The segment's normalwash is sqrt(beta^2 + m^2)/(8 pi) times -[asinh(A2/|u|) -
+    // asinh(A1/|u|)] per unit dCp_q, A = a (beta^2 + m^2)/beta (see MeanCorrection).
+    const double k2 = beta * beta + mc.m * mc.m, f = k2 / beta;
+    const double d = segment_mean_minus_point(mc.u0, mc.u1, mc.u_at, mc.a1 * f, mc.a2 * f, mc.m / beta);
+    sum[mc.panel] += mc.sign * std::sqrt(k2) / (8.0 * std::numbers::pi) * d;
+  }
+  return {sum.begin(), sum.end()};
 }
 
 }  // namespace
@@ -137,7 +171,7 @@ VortexElements vortex_elements(const geometry::PanelSet& ps, double mach) {
   e.taper.assign(n, {});
   e.mean_correction.assign(n, {});
   std::map<Key, int> by_key;  // segment index
-  struct Into { Eigen::Vector3d dir = Eigen::Vector3d::Zero(); double width = 0.0; };
+  struct Into { Eigen::Vector3d dir = Eigen::Vector3d::Zero(); double width = 0.0; int strip = -1; };
   // Every strip edge on each geometric line (y, z), loaded or not: (panel, side sign).
   std::map<Key, std::vector<std::pair<int, int>>> lines;
   std::vector<std::array<Into, 2>> into;  // per segment: the strip on its a side, on its b side
@@ -186,7 +220,7 @@ VortexElements vortex_elements(const geometry::PanelSet& ps, double mach) {
         auto& s = e.segments[it->second];
         // The direction from the edge into this strip, in its plane.
         auto& d = into[it->second][side];
-        if (d.width == 0.0) d = {side == 0 ? st.span_axis : Eigen::Vector3d(-st.span_axis), st.width};
+        if (d.width == 0.0) d = {side == 0 ? st.span_axis : Eigen::Vector3d(-st.span_axis), st.width, static_cast<int>(&st - ps.strips.data())};
         for (int i = 0; i < r; ++i) {
           const int q = p0 + i;
           s.constant.push_back({q, sign * (side == 0 ? ps.ca[q] : ps.cb[q])});
@@ -206,8 +240,8 @@ VortexElements vortex_elements(const geometry::PanelSet& ps, double mach) {
   for (std::size_t g = 0; g < e.segments.size(); ++g) {
     auto& s = e.segments[g];
     auto [da, db] = into[g];  // a side: strip on the +s side of the line; b side: on the -s side
-    if (da.width == 0.0) da = {-db.dir, db.width};
-    if (db.width == 0.0) db = {-da.dir, da.width};
+    if (da.width == 0.0) da = {-db.dir, db.width, -1};
+    if (db.width == 0.0) db = {-da.dir, da.width, -1};
     const double delta = kEdgeOffset * std::min(da.width, db.width);
     const Eigen::Vector3d mid(s.x0 + 0.5 * s.length, s.y, s.z);
     for (int side = 0; side < 2; ++side) {
@@ -225,22 +259,33 @@ VortexElements vortex_elements(const geometry::PanelSet& ps, double mach) {
       if (l > 0.0) s.on_line.push_back({j, sg * l});
     }
   }
-  mean_corrections(ps, e);
-  // The corrections' coefficients at this Mach number, summed per source panel.
+  // Mean-normalwash corrections (subsonic): bound sheets over their panel's chord at the
+  // centroid station, side-edge segments along their own length, in the plane of the strip
+  // they bound (for a line between two coplanar strips either gives the same lines).
+  CoplanarLines coplanar(ps);
+  for (std::size_t S = 0; S < ps.strips.size(); ++S) {
+    const auto& st = ps.strips[S];
+    if (ps.surfaces[st.surface].noload) continue;
+    for (int r = 0; r < st.panel_count; ++r) {
+      const int j = st.first_panel + r;
+      const double sg = coplanar.station(S, ps.gy[j], ps.gz[j]);
+      const double le_j = ps.xa[j] + (ps.xb[j] - ps.xa[j]) * sg / st.width;
+      const double c_j = ps.ca[j] + (ps.cb[j] - ps.ca[j]) * sg / st.width;
+      e.mean_correction[j] = coplanar.at(S, sg, le_j, c_j, ps.gx[j]);
+    }
+  }
+  for (std::size_t g = 0; g < e.segments.size(); ++g) {
+    auto& s = e.segments[g];
+    const int S = into[g][0].strip >= 0 ? into[g][0].strip : into[g][1].strip;
+    s.normal = coplanar.normal(static_cast<std::size_t>(S));
+    s.mean_correction = coplanar.at(static_cast<std::size_t>(S), coplanar.station(static_cast<std::size_t>(S), s.y, s.z), s.x0,
+                                    s.length, s.x0 + 0.5 * s.length);
+  }
   e.mean_coefficients.assign(n, {});
   if (mach < 1.0) {
     const double beta = std::sqrt(1.0 - mach * mach);
-    for (std::size_t j = 0; j < n; ++j) {
-      std::map<int, double> sum;
-      for (const auto& mc : e.mean_correction[j]) {
-        // The segment's normalwash is sqrt(beta^2 + m^2)/(8 pi) times -[asinh(A2/|u|) -
-        // asinh(A1/|u|)] per unit dCp_q, A = a (beta^2 + m^2)/beta (see MeanCorrection).
-        const double k2 = beta * beta + mc.m * mc.m, f = k2 / beta;
-        const double d = segment_mean_minus_point(mc.u0, mc.u1, mc.u_at, mc.a1 * f, mc.a2 * f, mc.m / beta);
-        sum[mc.panel] += mc.sign * std::sqrt(k2) / (8.0 * std::numbers::pi) * d;
-      }
-      e.mean_coefficients[j].assign(sum.begin(), sum.end());
-    }
+    for (std::size_t j = 0; j < n; ++j) e.mean_coefficients[j] = mean_coefficients_of(e.mean_correction[j], beta);
+    for (auto& s : e.segments) s.mean_coefficients = mean_coefficients_of(s.mean_correction, beta);
   }
   // Mirror partners of the points, when the panel set is symmetric.
   if (ps.symmetric()) {
@@ -338,6 +383,11 @@ void visit_elements(const geometry::PanelSet& ps, const VortexElements& el, cons
     // Velocity on the line: mean of the two points, less the line's own near field there.
     Eigen::MatrixXd v = 0.5 * (vel.middleRows(3 * s.points[0], 3) + vel.middleRows(3 * s.points[1], 3));
     add_outer(v, -s.self, on);
+    if (!s.mean_coefficients.empty()) {
+      Eigen::RowVectorXd dw = Eigen::RowVectorXd::Zero(k);
+      for (const auto& [q, c] : s.mean_coefficients) dw += c * dcp.row(q);
+      add_outer(v, s.normal, dw);
+    }
     // The line's load goes to the panels whose edge it is (their centroids carry it).
     owners.clear();
     for (const auto& [q, c] : s.ramp) owners.push_back(q);

@@ -28,6 +28,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ namespace flexstab::aero {
 /// (supersonic) induced drag, kept for comparison.
 enum class ForceModel { vortex, linear };
 const char* to_string(ForceModel m);
+inline bool is_vortex(ForceModel m) { return m != ForceModel::linear; }
+/// "vortex" or "linear"; none for anything else.
+std::optional<ForceModel> force_model_named(const std::string& name);
 
 /// The vortex elements of unit dCp on every panel and the points where the force model
 /// needs the induced velocity. Geometry only: built once per panel set.
@@ -54,22 +58,6 @@ struct VortexElements {
   /// Bound sheet of panel j: per unit dCp, area / 1 * tau with tau = s + m x (3 x n).
   Eigen::Matrix3Xd tau;
   std::vector<char> loaded;  ///< panel carries force (its surface is not NOLOAD)
-
-  /// One panel-long segment of a side-edge line over the surface: x in [x0, x0 + length]
-  /// at (y, z). Its strength per unit V/2 is sum_j dCp_j (a_j + b_j (x - x0)).
-  struct Segment {
-    /// Two field points a small distance either side of the line (see vortex_elements).
-    std::array<int, 2> points{0, 0};
-    /// The line's own near field at their mean, per unit strength (taken off), and the
-    /// strength on this geometric line at the segment's midpoint from every strip edge that
-    /// lies on it (other surfaces' and wakes included): (panel, coefficient of dCp).
-    Eigen::Vector3d self = Eigen::Vector3d::Zero();
-    std::vector<std::pair<int, double>> on_line;
-    double x0 = 0, length = 0, y = 0, z = 0;
-    std::vector<std::pair<int, double>> constant;  ///< (panel, a_j)
-    std::vector<std::pair<int, double>> ramp;      ///< (panel, b_j)
-  };
-  std::vector<Segment> segments;
 
   /// Subsonic bound-sheet velocity: the mean normalwash over panel i, not the centroid
   /// value, is what the Kutta-Joukowski force of a uniform sheet needs, and the two differ
@@ -89,6 +77,27 @@ struct VortexElements {
     double a1, a2;      ///< q's span interval, from i's centroid station (a1 < a2)
     double m;           ///< dx/ds of the line in i's span coordinate
   };
+  /// One panel-long segment of a side-edge line over the surface: x in [x0, x0 + length]
+  /// at (y, z). Its strength per unit V/2 is sum_j dCp_j (a_j + b_j (x - x0)).
+  struct Segment {
+    /// Two field points a small distance either side of the line (see vortex_elements).
+    std::array<int, 2> points{0, 0};
+    /// The line's own near field at their mean, per unit strength (taken off), and the
+    /// strength on this geometric line at the segment's midpoint from every strip edge that
+    /// lies on it (other surfaces' and wakes included): (panel, coefficient of dCp).
+    Eigen::Vector3d self = Eigen::Vector3d::Zero();
+    std::vector<std::pair<int, double>> on_line;
+    double x0 = 0, length = 0, y = 0, z = 0;
+    std::vector<std::pair<int, double>> constant;  ///< (panel, a_j)
+    std::vector<std::pair<int, double>> ramp;      ///< (panel, b_j)
+    /// Mean normalwash along the segment less its midpoint value (MeanCorrection, in the
+    /// plane of a strip the line bounds, with that plane's normal).
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    std::vector<MeanCorrection> mean_correction;
+    std::vector<std::pair<int, double>> mean_coefficients;  ///< at the Mach number, per source panel
+  };
+  std::vector<Segment> segments;
+
   std::vector<std::vector<MeanCorrection>> mean_correction;
   /// The same at the elements' Mach number: correction of panel i's normalwash per unit dCp
   /// of each panel q, (q, coefficient); empty supersonic (the 2-D near field is local there).

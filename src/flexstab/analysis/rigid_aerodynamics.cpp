@@ -40,7 +40,7 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
   }
   UnitSolutions unit;
   unit.forces = forces;
-  if (forces == aero::ForceModel::vortex) {
+  if (aero::is_vortex(forces)) {
     elements_ = std::make_shared<const aero::VortexElements>(aero::vortex_elements(ps, mach));
     unit.elements = elements_;
     unit.velocity = induced_velocity(u);

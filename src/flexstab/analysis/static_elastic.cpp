@@ -16,7 +16,7 @@ AeroelasticOperators::AeroelasticOperators(const RigidAerodynamics& r, const str
   if (!W.allFinite()) throw AnalysisError("elastic-incidence solution has non-finite values");
   Q = L * W;
   P = L * r.unit_dcp();
-  if (r.force_model() == aero::ForceModel::vortex) {
+  if (aero::is_vortex(r.force_model())) {
     VW = r.induced_velocity(W);
     const Eigen::Index n = static_cast<Eigen::Index>(r.panels().size());
     // Sparse: a beam spline moves each panel with the DOFs of one element.

@@ -383,9 +383,9 @@ CaseInput read_case(const std::string& path) {
     c.full_span = s.has("full_span") && s["full_span"].flag();
     if (s.has("forces")) {
       const std::string f = s["forces"].text();
-      if (f == "vortex") c.forces = aero::ForceModel::vortex;
-      else if (f == "linear") c.forces = aero::ForceModel::linear;
-      else s["forces"].fail("vortex or linear", "'" + f + "'");
+      const auto m = aero::force_model_named(f);
+      if (!m) s["forces"].fail("vortex or linear", "'" + f + "'");
+      c.forces = *m;
     }
   }
   if (top.has("structure")) c.structure = read_structure(c.file, top["structure"].node, c.units);
