@@ -23,7 +23,8 @@ struct AeroArgs {
   std::string geometry;
   double mach = -1, alpha = 0, beta = 0, p = 0, q = 0, r = 0;
   std::vector<std::string> controls;
-  bool json = false, full_span = false, skip_bodies = false, linear_forces = false, error_estimate = false;
+  bool json = false, full_span = false, skip_bodies = false, linear_forces = false, error_estimate = false,
+       no_strip_matching = false;
   std::string format;
   double refine = 1.0, cp_fraction = -1;
 };
@@ -74,6 +75,8 @@ void add_aero_command(CLI::App& app, Action& action) {
   cmd->add_flag("--skip-bodies", args->skip_bodies, "skip BODY blocks with a warning");
   cmd->add_flag("--linear-forces", args->linear_forces,
                 "FLEXSTAB's linear pressure-times-normal forces instead of the vortex (Kutta-Joukowski) forces");
+  cmd->add_flag("--no-strip-matching", args->no_strip_matching,
+                "keep the strips as Nspan/Sspace give them (no strip edges on other surfaces' trailing lines)");
   cmd->callback([&action, args] {
     action = [args]() {
       const std::string format = output_format(*args);
@@ -89,7 +92,9 @@ void add_aero_command(CLI::App& app, Action& action) {
         geometry::PanelingOptions popt;
         popt.refine = refine;
         popt.cp_chord_fraction = args->cp_fraction > 0 ? args->cp_fraction : config::default_cp_fraction(mach);
+        popt.strip_matching = !args->no_strip_matching;
         l->panels = geometry::build_panels(geo, popt);
+        if (refine == args->refine) print_paneling_notes(l->panels);  // not those of the error-estimate levels
         l->aero = std::make_unique<analysis::RigidAerodynamics>(
             l->panels, ref, mach, geo.cdp, aopt, aero::AeroCorrections{},
             args->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex);

@@ -1,5 +1,6 @@
 // Steps every geometry-reading command shares.
 #include <iostream>
+#include <set>
 
 #include "drivers/commands.hpp"
 #include "flexstab/config/avl_reader.hpp"
@@ -20,11 +21,21 @@ double command_mach(double option, const config::AvlGeometry& geo) {
   return mach;
 }
 
+void print_paneling_notes(const geometry::PanelSet& ps) {
+  static std::set<std::string> printed;  // a case builds its panels once per Mach number
+  for (const auto& n : ps.paneling_notes)
+    if (printed.insert(n).second) std::cerr << "flexstab: info: strip matching: " << n << "\n";
+  for (const auto& w : ps.paneling_warnings)
+    if (printed.insert(w).second) std::cerr << "flexstab: warning: " << w << "\n";
+}
+
 std::unique_ptr<geometry::PanelSet> case_panels(const config::CaseInput& c, double mach) {
   geometry::PanelingOptions popt;
   popt.refine = c.refine;
   popt.cp_chord_fraction = c.cp_chord_fraction.value_or(config::default_cp_fraction(mach));
+  popt.strip_matching = c.strip_matching;
   auto ps = std::make_unique<geometry::PanelSet>(geometry::build_panels(c.geometry, popt));
+  print_paneling_notes(*ps);
   try {
     aero::apply_incidence(*ps, c.corrections);
   } catch (const InputError& e) {

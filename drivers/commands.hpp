@@ -20,6 +20,8 @@ config::AvlGeometry load_geometry(const std::string& path, bool skip_bodies);
 /// The Mach number of a command: --mach when given (>= 0), else the geometry file's; checked.
 double command_mach(double option, const config::AvlGeometry& geometry);
 
+/// Print a panel set's strip-matching notes (info) and paneling warnings to stderr, each once.
+void print_paneling_notes(const geometry::PanelSet& ps);
 /// The panel set of a case at a Mach number, with the case's incidence corrections.
 std::unique_ptr<geometry::PanelSet> case_panels(const config::CaseInput& c, double mach);
 /// The rigid airplane of a case: its corrections and coefficient increments applied.

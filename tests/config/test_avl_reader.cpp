@@ -261,19 +261,12 @@ TEST(AvlReaderFullFile, ClafCdclAndDesignAreStoredOnTheirSections) {
   EXPECT_EQ(s1.designs[0].line, 52);
 }
 
-// CLAF, CDCL, DESIGN, NOWAKE and NOALBE are honoured; COMPONENT/INDEX is kept as data only,
-// so the file's one warning names it, with both surfaces, and nothing else.
-TEST(AvlReaderFullFile, OneWarningNamesComponentWithItsSurfacesAndNothingElse) {
+// CLAF, CDCL, DESIGN, NOWAKE, NOALBE and COMPONENT/INDEX are honoured (COMPONENT by the
+// geometry builder's junction checks): the full file, which uses them all, has no warning.
+TEST(AvlReaderFullFile, HonouredKeywordsGiveNoWarning) {
   const auto g = read_avl(data_path("full.avl"));
-  ASSERT_EQ(g.warnings.size(), 1u);
-  const std::string& w = g.warnings[0];
-  EXPECT_EQ(w.rfind(data_path("full.avl") + ": read but not honoured: ", 0), 0u) << w;
-  EXPECT_NE(w.find("COMPONENT: junction handling between surfaces of one component is not applied yet"),
-            std::string::npos) << w;
-  EXPECT_NE(w.find("'Wing' (line 20)"), std::string::npos) << w;
-  EXPECT_NE(w.find("'Horizontal Tail' (line 59)"), std::string::npos) << w;
-  for (const char* honoured : {"CLAF", "CDCL", "DESIGN", "NOWAKE", "NOALBE"})
-    EXPECT_EQ(w.find(honoured), std::string::npos) << honoured << " in: " << w;
+  EXPECT_TRUE(g.warnings.empty()) << (g.warnings.empty() ? "" : g.warnings[0]);
+  EXPECT_EQ(g.surfaces[0].component, 1);
 }
 
 TEST(AvlReaderFullFile, CrlfLineEndingsReadTheSame) {
@@ -774,13 +767,12 @@ TEST(AvlReaderSections, DesignWeightDefaultsToOneAndEachDeclarationIsKept) {
   EXPECT_TRUE(g.warnings.empty());
 }
 
-TEST(AvlReaderSections, ComponentIsNamedOnlyWhenGiven) {
+// COMPONENT is honoured (geometry/strip_matching.hpp): read, kept, and no "not honoured" warning.
+TEST(AvlReaderSections, ComponentIsKeptWithoutWarning) {
   EXPECT_TRUE(parse_text(kHeader + kWing).warnings.empty());
   const auto g = parse_text(kHeader + "SURFACE\nW\n4 1.0 8 1.0\nCOMPONENT\n3\nSECTION\n0 0 0 1 0\nSECTION\n0 1 0 1 0\n");
   EXPECT_EQ(g.surfaces[0].component, 3);
-  ASSERT_EQ(g.warnings.size(), 1u);
-  EXPECT_TRUE(has_warning(g, "inline.avl: read but not honoured", "COMPONENT: junction handling"));
-  EXPECT_TRUE(has_warning(g, "", "'W' (line 9)"));
+  EXPECT_TRUE(g.warnings.empty());
 }
 
 }  // namespace

@@ -59,7 +59,9 @@ struct AvlSurface {
   double cspace = 0.0;  ///< chordwise spacing parameter (0 uniform, 1 cosine, 2 sine, -2 -sine, blends)
   int nspan = 0;        ///< spanwise vortices over the whole surface; 0 if given per section
   double sspace = 0.0;  ///< spanwise spacing parameter for the whole surface
-  int component = 0;    ///< COMPONENT (or INDEX) value; 0 if none given (kept as data: not used yet)
+  /// COMPONENT (or INDEX) value; 0 if none given (a component of its own). Surfaces with one
+  /// nonzero value are one lifting body: their junctions are checked (geometry/strip_matching.hpp).
+  int component = 0;
   bool yduplicate = false;  ///< mirror image about y = ydup to be created by the builder
   double ydup = 0.0;        ///< y of the mirror plane (final coordinates)
   bool nowake = false, noalbe = false, noload = false;
@@ -80,7 +82,7 @@ struct AvlGeometry {
   std::vector<AvlSurface> surfaces;
   /// Warnings, each "file:line: what" (extra values, repeated keywords, ...), and at most
   /// one "file: read but not honoured: ..." naming every input that flexstab does not
-  /// honour (COMPONENT, skipped bodies, ...), with its lines.
+  /// honour (skipped bodies, CDCL without drag), with its lines.
   std::vector<std::string> warnings;
 };
 

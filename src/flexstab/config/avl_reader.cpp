@@ -145,7 +145,6 @@ class Parser {
   std::set<std::string> seen_;  // surface-level keywords given so far
 
   // Inputs read but not honoured, for the one warning of the file.
-  std::vector<std::string> component_uses_;  // "'name' (line n)"
   std::vector<std::string> skipped_bodies_;  // "'name' (line n)"
   std::vector<int> cdcl_without_cdmin_;      // CDCL lines whose CDmin is 0
 
@@ -166,9 +165,6 @@ class Parser {
       for (const auto& x : v) out += (out.empty() ? "" : ", ") + x;
       return out;
     };
-    if (!component_uses_.empty())
-      items.push_back("COMPONENT: junction handling between surfaces of one component is not "
-                      "applied yet (surfaces " + join(component_uses_) + ")");
     if (!skipped_bodies_.empty())
       items.push_back("BODY skipped: slender bodies are not supported yet (bodies " +
                       join(skipped_bodies_) + ")");
@@ -315,9 +311,8 @@ class Parser {
       need_surface(kl);
       const Line& d = data_line(kl.no, "COMPONENT Lcomp", "the line 'Lcomp'");
       const double v = numbers(d, "COMPONENT", {"Lcomp"}, 1)[0];
+      // Honoured by the geometry builder (junction checks; geometry/strip_matching.hpp).
       surf_.component = as_int(v, d, "COMPONENT Lcomp");
-      if (!seen_.count("COMPONENT"))
-        component_uses_.push_back(quote(surf_.name) + " (line " + std::to_string(kl.no) + ")");
       repeated(kl, "COMPONENT");
       return;
     }

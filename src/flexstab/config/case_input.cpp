@@ -367,7 +367,7 @@ CaseInput read_case(const std::string& path) {
   if (c.title.empty()) c.title = c.geometry.title;
   if (top.has("paneling")) {
     const Node p = top["paneling"];
-    p.only({"refine", "cp_chord_fraction", "error_estimate"});
+    p.only({"refine", "cp_chord_fraction", "error_estimate", "strip_matching"});
     c.error_estimate = p.has("error_estimate") && p["error_estimate"].flag();
     c.refine = p.number_or("refine", 1.0);
     if (!(c.refine > 0)) p["refine"].fail("a positive factor", p["refine"].found());
@@ -376,6 +376,7 @@ CaseInput read_case(const std::string& path) {
       if (!(*c.cp_chord_fraction > 0 && *c.cp_chord_fraction < 1))
         p["cp_chord_fraction"].fail("a value in (0, 1)", p["cp_chord_fraction"].found());
     }
+    if (p.has("strip_matching")) c.strip_matching = p["strip_matching"].flag();
   }
   if (top.has("solution")) {
     const Node s = top["solution"];

@@ -77,6 +77,7 @@ struct CaseInput {
   /// paneling.error_estimate: `flexstab run` also analyses the case at refine/2 and
   /// refine/4 for the Richardson error estimate of every figure (analysis/error_estimate.hpp).
   bool error_estimate = false;
+  bool strip_matching = true;  ///< paneling.strip_matching (geometry::PanelingOptions)
   bool full_span = false;
   /// solution.forces: vortex (default) or linear (FLEXSTAB's pressure-times-normal forces).
   aero::ForceModel forces = aero::ForceModel::vortex;

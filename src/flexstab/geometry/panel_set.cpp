@@ -10,6 +10,7 @@
 #include "flexstab/config/avl_model.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/geometry/spacing.hpp"
+#include "flexstab/geometry/strip_matching.hpp"
 
 namespace flexstab::geometry {
 
@@ -125,9 +126,8 @@ struct SectionControl {
   Vec hinge;
 };
 
-void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, bool duplicate,
-                   const PanelingOptions& opt, PanelSet& ps) {
-  const auto nodes = span_nodes(s, opt.refine, g.file);
+void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, int avl_index, bool duplicate,
+                   const std::vector<std::vector<double>>& nodes, const PanelingOptions& opt, PanelSet& ps) {
   const int nchord = std::max(1, static_cast<int>(std::lround(s.nchord * opt.refine)));
   const std::vector<double> cnodes = spacing_nodes(nchord, s.cspace);
   const double ydup = s.ydup;
@@ -141,6 +141,7 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, bo
   surf.nowake = s.nowake;
   surf.noalbe = s.noalbe;
   surf.is_duplicate = duplicate;
+  surf.avl_index = avl_index;
   surf.first_strip = static_cast<int>(ps.strips.size());
   Builder b{ps, opt.cp_chord_fraction};
   const int surface_index = static_cast<int>(ps.surfaces.size());
@@ -343,25 +344,41 @@ PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) 
   }
   PanelSet ps;
   ps.cp_chord_fraction = opt.cp_chord_fraction;
-  for (const auto& s : g.surfaces) {
+  // Strip edges of every surface first (Nspan, Sspace, sections), then matched to the other
+  // surfaces' trailing lines, then the panels.
+  std::vector<SpanEdges> edges(g.surfaces.size());
+  for (std::size_t b = 0; b < g.surfaces.size(); ++b) {
+    const auto& s = g.surfaces[b];
     if (s.sections.size() < 2)
       throw InputError(g.file, s.line, "SURFACE " + s.name, "at least 2 SECTIONs",
                        fmt::format("{}", s.sections.size()));
-    build_surface(g, s, false, opt, ps);
+    if (s.yduplicate && g.iysym == 1)
+      throw InputError(g.file, s.line, "YDUPLICATE", "no YDUPLICATE when iYsym = 1",
+                       "both (the surface would be mirrored twice)");
+    edges[b].t = span_nodes(s, opt.refine, g.file);
+    for (const auto& t : edges[b].t) {
+      std::vector<char> fixed(t.size(), 0);
+      fixed.front() = fixed.back() = 1;  // section edges stay (per-section snapping as before)
+      edges[b].fixed.push_back(fixed);
+      edges[b].origin.emplace_back(t.size(), -1);
+    }
+  }
+  ps.paneling_warnings = junction_warnings(g);
+  if (opt.strip_matching) ps.paneling_notes = match_strips(g, edges);
+  for (std::size_t b = 0; b < g.surfaces.size(); ++b) {
+    const auto& s = g.surfaces[b];
+    build_surface(g, s, static_cast<int>(b), false, edges[b].t, opt, ps);
     // AVL's iYsym = 1 models the other half by images: here it is built explicitly.
     if (s.yduplicate || g.iysym == 1) {
       config::AvlSurface m = s;
-      if (g.iysym == 1) {
-        if (s.yduplicate)
-          throw InputError(g.file, s.line, "YDUPLICATE", "no YDUPLICATE when iYsym = 1",
-                           "both (the surface would be mirrored twice)");
-        m.ydup = 0.0;
-      }
-      build_surface(g, m, true, opt, ps);
+      if (g.iysym == 1) m.ydup = 0.0;
+      build_surface(g, m, static_cast<int>(b), true, edges[b].t, opt, ps);
     }
   }
   if (ps.size() == 0) throw InputError(g.file, 0, "SURFACE", "at least one surface", "none");
   find_mirrors(ps);
+  const auto lines = trailing_line_warnings(g, ps, opt.strip_matching);
+  ps.paneling_warnings.insert(ps.paneling_warnings.end(), lines.begin(), lines.end());
   return ps;
 }
 

@@ -55,6 +55,7 @@ struct Surface {
   bool noalbe = false;
   int first_strip = 0, strip_count = 0;
   bool is_duplicate = false;  ///< built by YDUPLICATE
+  int avl_index = -1;         ///< the AVL SURFACE it was built from (config::AvlGeometry::surfaces)
 };
 
 /// Panels as structure of arrays (kernel geometry first), plus what the boundary
@@ -78,6 +79,14 @@ struct PanelSet {
 
   double cp_chord_fraction = 0.85;
 
+  /// What strip matching changed, one note per AVL surface that changed, e.g. "wing: 3
+  /// strip edges snapped, 2 strips split at canard trailing lines" (the command line prints
+  /// them as info lines). Empty when nothing was moved or matching is off.
+  std::vector<std::string> paneling_notes;
+  /// Paneling warnings, "file:line: ...": COMPONENT junctions that do not close, trailing
+  /// lines still passing next to another surface's control points (geometry/strip_matching.hpp).
+  std::vector<std::string> paneling_warnings;
+
   std::size_t size() const { return xa.size(); }
   kernels::Panels kernel_panels() const;
   kernels::Points control_points() const;
@@ -97,11 +106,17 @@ struct PanelingOptions {
   /// chord lines are lofted. Absent names are 0 (the geometry as written); a name that no
   /// section declares is an InputError.
   std::map<std::string, double> design_deg;
+  /// Automatic strip matching (docs/theory.md, "Trailing lines near other surfaces"): a
+  /// strip edge of each surface on every trailing line of the other surfaces that passes
+  /// within half a strip width of its span line and starts ahead of its trailing edge. On by
+  /// default; off builds the strips exactly as Nspan/Sspace give them (AVL's "no core").
+  bool strip_matching = true;
 };
 
 /// Build the panel set of an AVL geometry. Throws InputError for geometry that cannot be
 /// paneled (zero-width strips, non-streamwise section pairs are fine: side edges are
-/// streamwise by construction).
+/// streamwise by construction). Strip matching, COMPONENT junction checks and the trailing-
+/// line warnings fill paneling_notes and paneling_warnings.
 PanelSet build_panels(const config::AvlGeometry& geometry, const PanelingOptions& options = {});
 
 }  // namespace flexstab::geometry
