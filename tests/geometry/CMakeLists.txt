@@ -1,1 +1,2 @@
 flexstab_add_test(test_panel_set SOURCES test_panel_set.cpp)
+flexstab_add_test(test_strip_matching SOURCES test_strip_matching.cpp)

@@ -1,3 +1,4 @@
 flexstab_add_test(test_subsonic_wings SOURCES test_subsonic_wings.cpp)
 flexstab_add_test(test_supersonic_wings SOURCES test_supersonic_wings.cpp)
 flexstab_add_test(test_symmetry SOURCES test_symmetry.cpp)
+flexstab_add_test(test_multi_surface SOURCES test_multi_surface.cpp)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
+#include <numbers>
 
 #include "flexstab/config/avl_model.hpp"
 #include "flexstab/geometry/panel_set.hpp"
@@ -109,9 +110,8 @@ Outcome place_edge(SpanEdges& e, const Foot& f, int owner, const StripMatchingRu
   const double e0 = (f.t - t[j]) * f.length, e1 = (t[j + 1] - f.t) * f.length;
   const std::size_t m = e0 <= e1 ? j : j + 1;
   const double em = std::min(e0, e1);
-  if (em <= r.on_edge * w) {  // already a strip edge: it stays there
+  if (em <= r.on_edge * w) {  // already a strip edge: it stays there (and keeps its own line)
     fixed[m] = 1;
-    if (origin[m] < 0) origin[m] = owner;
     return Outcome::on_edge;
   }
   // The nearest free edge within `snap` moves onto the line: no strip narrower than
@@ -157,20 +157,24 @@ std::vector<std::string> match_strips(const config::AvlGeometry& g, std::vector<
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return x_first(a) < x_first(b); });
 
   std::vector<std::map<int, Counts>> counts(n);
-  // A surface whose lines start behind another's front (overlapping in x: a fin and its
-  // T-tail, a wing and its flap) may gain edges after the other was matched: sweep again
-  // until a sweep changes nothing. Matched edges are fixed, so every sweep only adds edges
-  // on lines, and a few sweeps settle (two in every case tried).
+  // The first sweep matches each surface to the surfaces ahead of it only, so that the
+  // surface in the wake adapts to the one that sheds it (the careful AVL user's order).
+  // Later sweeps match every surface to all the others: the lines the surfaces behind it
+  // kept of their own, and any edges gained after it was matched. Matched edges are fixed,
+  // so every sweep only adds edges on lines, and sweeps end when one changes nothing (two
+  // or three in every case tried; four at most).
   for (int sweep = 0; sweep < 4; ++sweep) {
     bool changed = false;
-    for (int b : order) {
+    for (std::size_t pos = 0; pos < order.size(); ++pos) {
+      const int b = order[pos];
       const auto& s = g.surfaces[b];
       std::vector<Line> lines;
-      for (int c = 0; c < n; ++c)
-        if (c != b) {
-          const auto lc = lines_of(g, c, edges[c], b);
-          lines.insert(lines.end(), lc.begin(), lc.end());
-        }
+      for (std::size_t q = 0; q < order.size(); ++q) {
+        const int c = order[q];
+        if (c == b || (sweep == 0 && q > pos)) continue;
+        const auto lc = lines_of(g, c, edges[c], b);
+        lines.insert(lines.end(), lc.begin(), lc.end());
+      }
       // The image is built from this surface's edges: match the mirror images of the lines
       // too, so that both halves are matched alike and pair exactly (find_mirrors).
       if (has_image(g, s)) {
@@ -237,6 +241,7 @@ std::vector<std::string> junction_warnings(const config::AvlGeometry& g) {
   std::vector<std::string> out;
   struct End {
     Vec le;
+    Eigen::Vector2d inward;  // unit, y-z: from this end section towards the next one
     double chord;
     int line;
     std::string name;
@@ -244,12 +249,16 @@ std::vector<std::string> junction_warnings(const config::AvlGeometry& g) {
   };
   auto ends = [&](const config::AvlSurface& s) {
     std::vector<End> e;
-    for (const auto* sec : {&s.sections.front(), &s.sections.back()}) {
-      e.push_back({vec(sec->xle), sec->chord, sec->line, s.name, false});
+    const std::size_t last = s.sections.size() - 1;
+    for (const auto [i, next] : {std::pair{std::size_t{0}, std::size_t{1}}, std::pair{last, last - 1}}) {
+      const auto& sec = s.sections[i];
+      Vec p = vec(sec.xle), q = vec(s.sections[next].xle);
+      Eigen::Vector2d in(q.y() - p.y(), q.z() - p.z());
+      in /= std::max(in.norm(), 1e-300);
+      e.push_back({p, in, sec.chord, sec.line, s.name, false});
       if (has_image(g, s)) {
-        Vec m = vec(sec->xle);
-        m.y() = 2.0 * mirror_plane(g, s) - m.y();
-        e.push_back({m, sec->chord, sec->line, s.name + " (YDUP)", true});
+        p.y() = 2.0 * mirror_plane(g, s) - p.y();
+        e.push_back({p, Eigen::Vector2d(-in.x(), in.y()), sec.chord, sec.line, s.name + " (YDUP)", true});
       }
     }
     return e;
@@ -262,20 +271,42 @@ std::vector<std::string> junction_warnings(const config::AvlGeometry& g) {
       for (const auto& eb : ends(sb))
         for (const auto& ec : ends(sc)) {
           if (eb.image && ec.image) continue;  // the mirror image of the junction of the originals
+          // An end on its own mirror plane meets its image there (AVL: one component with
+          // it, amake.f SDUPL), so the image's end is the original's: checked once.
+          if ((eb.image && std::abs(eb.le.y() - mirror_plane(g, sb)) <= 1e-12 * std::max(1.0, std::abs(eb.le.y()))) ||
+              (ec.image && std::abs(ec.le.y() - mirror_plane(g, sc)) <= 1e-12 * std::max(1.0, std::abs(ec.le.y()))))
+            continue;
           const double scale = std::max({eb.chord, ec.chord, 1e-300});
           const double dyz = std::hypot(eb.le.y() - ec.le.y(), eb.le.z() - ec.le.z());
           // End sections within a quarter chord of one station of the y-z plane are meant to
           // meet; farther apart they are separate parts of the component.
           if (dyz > 0.25 * scale) continue;
-          const double gap = (eb.le - ec.le).norm();
-          const double dc = std::abs(eb.chord - ec.chord);
-          if (gap <= 1e-6 * scale && dc <= 1e-6 * scale) continue;
-          out.push_back(fmt::format(
-              "{}:{}: COMPONENT {}: surfaces '{}' (SECTION line {}) and '{}' (SECTION line {}) meet at "
-              "(y, z) = ({:.6g}, {:.6g}) but their end sections do not coincide: leading edges {:.3g} apart, "
-              "chords {:.6g} and {:.6g}; the junction is open (each side sheds its own trailing line there)",
-              g.file, eb.line, sb.component, eb.name, eb.line, ec.name, ec.line, eb.le.y(), eb.le.z(), gap,
-              eb.chord, ec.chord));
+          const double tol = 1e-6 * scale;
+          std::string what;
+          if (eb.inward.dot(ec.inward) < std::cos(std::numbers::pi / 4)) {
+            // Spanwise: one surface goes on where the other ends (wing and winglet, the two
+            // pieces of a wing, fin and T-tail): the two sections must be one.
+            const double gap = (eb.le - ec.le).norm();
+            if (gap <= tol && std::abs(eb.chord - ec.chord) <= tol) continue;
+            what = fmt::format("their end sections do not coincide: leading edges {:.3g} apart, chords {:.6g} and "
+                               "{:.6g}; the junction is open (each side sheds its own trailing line there)",
+                               gap, eb.chord, ec.chord);
+          } else {
+            // Chordwise: both go the same way from the station (a wing and its flap): the
+            // one behind must start where the one ahead ends.
+            const End& front = eb.le.x() <= ec.le.x() ? eb : ec;
+            const End& back = eb.le.x() <= ec.le.x() ? ec : eb;
+            const double gap = back.le.x() - (front.le.x() + front.chord);
+            if (std::abs(gap) > 0.25 * scale) continue;  // a tandem, not a flap
+            if (std::abs(gap) <= tol && dyz <= tol) continue;
+            what = fmt::format("the leading edge of '{}' is {:.3g} {} the trailing edge of '{}'{}", back.name,
+                               std::abs(gap), gap >= 0 ? "behind" : "ahead of", front.name,
+                               dyz > tol ? fmt::format(" and {:.3g} off it in the y-z plane", dyz) : "");
+          }
+          out.push_back(fmt::format("{}:{}: COMPONENT {}: surfaces '{}' (SECTION line {}) and '{}' (SECTION line {}) "
+                                    "meet at (y, z) = ({:.6g}, {:.6g}) but {}",
+                                    g.file, eb.line, sb.component, eb.name, eb.line, ec.name, ec.line, eb.le.y(),
+                                    eb.le.z(), what));
         }
     }
   return out;
