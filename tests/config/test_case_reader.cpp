@@ -217,4 +217,74 @@ TEST(CaseReader, ErrorEstimateIsOptInAndRefusesPerPanelCorrections) {
                "case.paneling.error_estimate", 15);
   expect_error(replace(kInline, "conditions:", "paneling: {error_estimate: maybe}\nconditions:"),
                "case.paneling.error_estimate", 15);
+
+// paneling.strip_matching (geometry::PanelingOptions::strip_matching): on unless set false;
+// anything but a boolean is refused naming its line.
+TEST(CaseReader, StripMatchingKeyDefaultsOnAndReadsAFlag) {
+  EXPECT_TRUE(config::read_case(write_case("sm-default.yaml", kInline)).strip_matching);
+  const std::string off = replace(kInline, "conditions:\n", "paneling:\n  strip_matching: false\nconditions:\n");
+  EXPECT_FALSE(config::read_case(write_case("sm-off.yaml", off)).strip_matching);
+  expect_error(replace(off, "strip_matching: false", "strip_matching: sometimes"), "paneling.strip_matching", 16);
+}
+
+namespace {
+// A canard-wing whose strips do not line up (5 canard strips per half, 18 wing strips).
+const char* kCanardWing = R"(Canard-wing
+0.3
+0 0 0.0
+10.0 1.0 10.0
+0.0 0.0 0.0
+SURFACE
+canard
+10 0.0 5 0.0
+YDUPLICATE
+0.0
+SECTION
+-3.0 0.0 0.0 0.6 0.0
+SECTION
+-3.0 1.5 0.0 0.6 0.0
+SURFACE
+wing
+4 0.0 18 0.0
+YDUPLICATE
+0.0
+SECTION
+0.0 0.0 0.0 1.0 0.0
+SECTION
+0.0 5.0 0.0 1.0 0.0
+)";
+
+std::string run(const std::string& args, const std::string& tag) {
+  const std::string exe = std::getenv("FLEXSTAB_EXE");
+  const std::string out = (fs::temp_directory_path() / ("flexstab-sm-" + tag + ".txt")).string();
+  const int rc = std::system((exe + " " + args + " > " + out + " 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 0) << args;
+  std::ifstream in(out);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+}  // namespace
+
+// The command line prints what strip matching changed as info lines, and with the opt-out
+// (aero --no-strip-matching, or paneling.strip_matching: false in a case) the warning for the
+// trailing lines that then pass through the other surface's strips.
+TEST(CommandLine, StripMatchingInfoLinesAndOptOut) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  const std::string avl = write_case("canard-wing.avl", kCanardWing);
+  const std::string info = "flexstab: info: strip matching: wing: ";
+  const std::string warn = "flexstab: warning: " + avl + ":15: surface 'wing': a trailing line of surface 'canard'";
+  const std::string on = run("aero " + avl + " --alpha 2", "aero-on");
+  EXPECT_NE(on.find(info), std::string::npos) << on;
+  EXPECT_NE(on.find("at canard trailing lines (its mirror image alike)"), std::string::npos) << on;
+  EXPECT_EQ(on.find("flexstab: warning:"), std::string::npos) << on;
+  const std::string off = run("aero " + avl + " --alpha 2 --no-strip-matching", "aero-off");
+  EXPECT_EQ(off.find(info), std::string::npos) << off;
+  EXPECT_NE(off.find(warn), std::string::npos) << off;
+  EXPECT_NE(off.find("--no-strip-matching"), std::string::npos) << off;
+  const std::string c = write_case("canard-wing-off.yaml", "geometry: canard-wing.avl\npaneling:\n  strip_matching: false\n"
+                                                           "conditions:\n  - {name: a, mach: 0.3, alpha: 2.0}\n"
+                                                           "  - {name: b, mach: 0.5, alpha: 2.0}\n");
+  const std::string run_off = run("run " + c, "run-off");
+  EXPECT_NE(run_off.find(warn), std::string::npos) << run_off;
+  // Once, although the panels are built at each Mach number.
+  EXPECT_EQ(run_off.find(warn), run_off.rfind(warn)) << run_off;
 }

@@ -362,8 +362,21 @@ std::vector<std::string> trailing_line_warnings(const config::AvlGeometry& g, co
       }
     }
   }
+  // The images of a pair (both YDUPLICATE images of the surfaces of a reported pair) repeat
+  // it in the mirror: one warning says both.
+  auto original = [&](int s) {
+    if (!ps.surfaces[s].is_duplicate) return -1;
+    for (std::size_t o = 0; o < ps.surfaces.size(); ++o)
+      if (!ps.surfaces[o].is_duplicate && ps.surfaces[o].avl_index == ps.surfaces[s].avl_index) return int(o);
+    return -1;
+  };
   std::vector<std::string> out;
   for (const auto& [key, h] : hits) {
+    const int oa = original(key.first), ob = original(key.second);
+    if (oa >= 0 && ob >= 0 && hits.count({oa, ob})) continue;
+    bool mirrored = false;
+    for (const auto& [k2, h2] : hits)
+      mirrored = mirrored || (original(k2.first) == key.first && original(k2.second) == key.second);
     const auto& sa = ps.surfaces[key.first];
     const auto& sb = ps.surfaces[key.second];
     const int line = sa.avl_index >= 0 && sa.avl_index < static_cast<int>(g.surfaces.size())
@@ -375,7 +388,8 @@ std::vector<std::string> trailing_line_warnings(const config::AvlGeometry& g, co
         "the normalwash there (and the Trefftz-plane drag) is nearly singular and the results depend on how the "
         "strips line up: {}",
         g.file, line, sa.name, sb.name, h.ly, h.lz, h.dist, h.cy, h.cz, 100.0 * h.ratio, h.w,
-        count > 1 ? fmt::format(" ({} strips of '{}' have such a line)", count, sa.name) : "",
+        (count > 1 ? fmt::format(" ({} strips of '{}' have such a line)", count, sa.name) : std::string()) +
+            (mirrored ? ", and the same on their mirror images" : ""),
         matching_on ? "strip matching could not put a strip edge there; change Nspan or the sections so that one lies on it"
                     : "strip matching is off (paneling: strip_matching: false, or --no-strip-matching); turn it on "
                       "or line the strips up by hand"));
