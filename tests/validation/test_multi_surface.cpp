@@ -217,3 +217,31 @@ TEST(MultiSurface, FinBehindACoplanarPlate) {
     if (h == 0.749) EXPECT_GT(std::abs(off.value(2, beta)), 10 * std::abs(cyb));
   }
 }
+
+// An edge near a line is not good enough: the canard's tip line (y = 1.5) a fraction e/w of
+// a strip from a wing section edge (the lined-up canard-wing with a wing section moved to
+// y = 1.5 + 0.3 e/w). Unmatched, CL_elevator drifts by about 4 e/w (0.9%, 4.3%, 39% at e/w =
+// 0.002, 0.01, 0.09); matched, the wing strip is split at the line however close the section
+// edge is and CL_elevator stays at the lined-up value to 0.2% (the rest of the wing's strips
+// move with the section) (docs/theory.md).
+TEST(MultiSurface, LineNextToAFixedEdgeIsSplitOffIt) {
+  auto near_edge = [](double e) {
+    auto g = support::canard_wing(Spanwise::aligned, 1, 18, 1);
+    auto& w = g.surfaces[1];
+    w.sections.insert(w.sections.begin() + 1, support::section(0.0, 1.5 + 0.3 * e, 0.0, 1.0));
+    w.sections[0].nspan = 5;
+    w.sections[1].nspan = 5;
+    w.sections[2].nspan = 7;
+    return g;
+  };
+  const Eigen::Index elevator = 5;
+  const double exact = derivatives(near_edge(0.0)).value(0, elevator);
+  for (double e : {0.002, 0.01, 0.09}) {
+    const double on = derivatives(near_edge(e)).value(0, elevator);
+    const double off = derivatives(near_edge(e), false).value(0, elevator);
+    std::printf("canard tip line %.3f of a strip from a wing section edge: CL_elevator %.5f matched, %.5f unmatched, "
+                "%.5f on the edge\n", e, on, off, exact);
+    EXPECT_NEAR(on, exact, 2e-3 * std::abs(exact)) << e;
+    if (e >= 0.01) EXPECT_GT(std::abs(off - exact), 0.02 * std::abs(exact)) << e;
+  }
+}
