@@ -108,8 +108,8 @@ struct PanelingOptions {
   std::map<std::string, double> design_deg;
   /// Automatic strip matching (docs/theory.md, "Trailing lines near other surfaces"): a
   /// strip edge of each surface on every trailing line of the other surfaces that passes
-  /// within half a strip width of its span line and starts ahead of its trailing edge. On by
-  /// default; off builds the strips exactly as Nspan/Sspace give them (AVL's "no core").
+  /// within half a strip width of its span line. On by default; off builds the strips exactly
+  /// as Nspan/Sspace give them (as AVL does, which relies on its vortex core instead).
   bool strip_matching = true;
 };
 

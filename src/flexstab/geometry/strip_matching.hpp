@@ -41,29 +41,31 @@ struct StripMatchingRules {
   double near = 0.5;   ///< a line within near x w of the span line (perpendicular) is matched
   double snap = 0.25;  ///< a free edge within snap x w of the line moves onto it, else the strip is split
   double on_edge = 1e-6;  ///< a line within on_edge x w of an edge is on it
-  double warn = 0.1;   ///< a line through a strip, within warn x w of its plane and not on an edge, is warned about
+  double warn = 0.1;   ///< a line within warn x w of a control point of another surface is warned about
 };
 
 /// Match every surface's strip edges to the trailing lines of the other surfaces (their
-/// strip side edges) that pass within `near` of its span line and start upstream of its
-/// trailing edge (surfaces of one COMPONENT: wherever they start). Surfaces are processed
-/// from the most upstream leading edge aft, so the edges a surface gains are seen by the
-/// surfaces behind it, and the sweep is repeated until nothing changes. Mirror symmetry is
-/// exact: a surface with an image is matched to the union of the lines and their mirror
-/// images about its mirror plane. Returns one note per surface that changed, e.g.
-/// "wing: 3 strip edges snapped, 2 strips split at canard trailing lines".
+/// strip side edges and those of their images) that pass within `near` of its span line,
+/// wherever they start (the Trefftz plane sees every line; NOWAKE lines only beside the
+/// chord). Surfaces are taken from the most upstream leading edge aft; the first sweep
+/// matches each to those ahead of it, later sweeps to all, until a sweep changes nothing.
+/// Mirror symmetry is exact: a surface with an image is matched to the lines and their
+/// mirror images about its plane. Returns one note per surface that changed, e.g.
+/// "wing: 3 strip edges snapped and 2 strips split at canard trailing lines".
 std::vector<std::string> match_strips(const config::AvlGeometry& g, std::vector<SpanEdges>& edges,
                                       const StripMatchingRules& rules = {});
 
 /// COMPONENT junctions: the end sections of two surfaces of one component (Lcomp != 0) that
-/// meet at one station of the y-z plane must coincide (leading edge and chord). One warning
-/// per open junction, "file:line: ...", naming both surfaces and the station.
+/// meet at one station of the y-z plane must coincide (leading edge and chord) when one goes
+/// on where the other ends, or abut (leading edge behind at trailing edge ahead) when both
+/// go the same way (a wing and its flap). One warning per open junction, "file:line: ...",
+/// naming both surfaces, their SECTION lines and the station.
 std::vector<std::string> junction_warnings(const config::AvlGeometry& g);
 
 /// Trailing lines of one surface passing within `warn` x the strip width of a control point
-/// of another surface (and starting upstream of it): one warning per pair of surfaces,
-/// naming both, the line's station (y, z) and the control point's. `matching_on` only
-/// chooses the advice in the message.
+/// of another surface, or through one of its strips in the strip's plane (to `on_edge`) and
+/// not on an edge: one warning per pair of surfaces (and their mirror images), naming both,
+/// the line's station (y, z) and the control point's. `matching_on` only chooses the advice.
 std::vector<std::string> trailing_line_warnings(const config::AvlGeometry& g, const PanelSet& ps,
                                                 bool matching_on, const StripMatchingRules& rules = {});
 
