@@ -250,7 +250,7 @@ std::vector<std::string> junction_warnings(const config::AvlGeometry& g) {
   auto ends = [&](const config::AvlSurface& s) {
     std::vector<End> e;
     const std::size_t last = s.sections.size() - 1;
-    for (const auto [i, next] : {std::pair{std::size_t{0}, std::size_t{1}}, std::pair{last, last - 1}}) {
+    for (const auto& [i, next] : {std::pair{std::size_t{0}, std::size_t{1}}, std::pair{last, last - 1}}) {
       const auto& sec = s.sections[i];
       Vec p = vec(sec.xle), q = vec(s.sections[next].xle);
       Eigen::Vector2d in(q.y() - p.y(), q.z() - p.z());
