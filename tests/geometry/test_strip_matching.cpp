@@ -275,7 +275,11 @@ TEST(StripMatching, SplitStripsCarryControlsCamberAndIncidenceLikeSectionsWritte
 // surfaces must be given the same COMPONENT and the same spanwise point spacing") with its
 // own spacing: matching gives both the union of their strip edges, and the airplane then is
 // the one-surface wing with the flap as a CONTROL, paneled on those edges (the flap panels
-// are that wing's last chordwise row): derivatives equal to 1e-10.
+// are that wing's last chordwise row): the same panels, the same lifting pressures of every
+// unit solution, and with linear forces the same derivatives, to 1e-10. (The vortex force
+// model, the default, treats the wing's trailing edge and the flap's leading edge as two
+// surfaces' lines and differs in the lateral derivatives even with the strips lined up by
+// hand, which is the force model's business, not the paneling's.)
 TEST(StripMatching, SeparateFlapOfOneComponentEqualsTheOneSurfaceWingOnTheUnionOfEdges) {
   auto g = support::header(8, 1, 8);
   // Wing edges 4k/9; the flap's 0, 1, 2, 3, 4 become the same by snapping and splitting.
@@ -286,16 +290,16 @@ TEST(StripMatching, SeparateFlapOfOneComponentEqualsTheOneSurfaceWingOnTheUnionO
   const config::AvlControl flap{"flap", 1.0, 0.0, {0, 1, 0}, 1.0, 0};
   for (auto& s : f.sections) s.controls = {flap};
   g.surfaces = {w, f};
-  const auto two = support::solve(g, 0.3, 2 * kDeg);
-  const auto wy = edge_y(two.panels, "wing"), fy = edge_y(two.panels, "flap");
+  const auto two = panels(g);
+  const auto wy = edge_y(two, "wing"), fy = edge_y(two, "flap");
   for (double e : fy)  // every flap edge is a wing edge, and every wing edge over the flap a flap edge
     EXPECT_TRUE(std::any_of(wy.begin(), wy.end(), [&](double v) { return std::abs(v - e) < 1e-13; })) << e;
   EXPECT_EQ(wy.size(), fy.size());
-  EXPECT_EQ(two.panels.paneling_notes,
+  EXPECT_EQ(two.paneling_notes,
             std::vector<std::string>{"flap: 3 strip edges snapped and 5 strips split at wing trailing lines (its mirror image alike)"});
-  EXPECT_TRUE(two.panels.paneling_warnings.empty()) << two.panels.paneling_warnings[0];
+  EXPECT_TRUE(two.paneling_warnings.empty()) << two.paneling_warnings[0];
 
-  auto one = support::header(8, 1, 8);
+  auto one_g = support::header(8, 1, 8);
   config::AvlSurface o;
   o.name = "wing";
   o.nchord = 4;
@@ -306,16 +310,31 @@ TEST(StripMatching, SeparateFlapOfOneComponentEqualsTheOneSurfaceWingOnTheUnionO
     s.controls = {te};
     o.sections.push_back(s);
   }
-  one.surfaces = {o};
-  const auto ref = support::solve(one, 0.3, 2 * kDeg);
-  ASSERT_EQ(ref.panels.size(), two.panels.size());
+  one_g.surfaces = {o};
+  const auto one = panels(one_g);
+  ASSERT_EQ(one.size(), two.size());
+  const double mach = 0.3;
+  const analysis::RigidAerodynamics a2(two, config::reference_of(g), mach, 0.0, {}, {}, aero::ForceModel::linear);
+  const analysis::RigidAerodynamics a1(one, config::reference_of(one_g), mach, 0.0, {}, {}, aero::ForceModel::linear);
+  // Panel i of the two-surface set is the panel of the one-surface set with its control point.
+  const Eigen::MatrixXd& u2 = a2.unit_dcp();
+  const Eigen::MatrixXd& u1 = a1.unit_dcp();
+  ASSERT_EQ(u1.cols(), u2.cols());
+  const double scale = u1.cwiseAbs().maxCoeff();
+  for (std::size_t i = 0; i < two.size(); ++i) {
+    std::size_t j = 0;
+    while (j < one.size() && std::hypot(std::hypot(one.cpx[j] - two.cpx[i], one.cpy[j] - two.cpy[i]), one.cpz[j] - two.cpz[i]) > 1e-12) ++j;
+    ASSERT_LT(j, one.size()) << "no panel at the control point of panel " << i;
+    EXPECT_NEAR(one.area[j], two.area[i], 1e-14);
+    for (Eigen::Index c = 0; c < u1.cols(); ++c) EXPECT_NEAR(u2(i, c), u1(j, c), 1e-10 * scale) << i << " " << c;
+  }
   analysis::FlightCondition fc{2 * kDeg, 0.02, 0.01, 0.01, -0.01, {0.03}};
-  const auto a = two.aero->analyse(fc), b = ref.aero->analyse(fc);
-  const double scale = b.derivatives.value.cwiseAbs().maxCoeff();
-  for (Eigen::Index i = 0; i < a.derivatives.value.size(); ++i)
-    EXPECT_NEAR(a.derivatives.value(i), b.derivatives.value(i), 1e-10 * scale) << "entry " << i;
-  EXPECT_NEAR(a.coefficients.CL, b.coefficients.CL, 1e-10);
-  EXPECT_NEAR(a.coefficients.CD, b.coefficients.CD, 1e-10);
+  const auto r2 = a2.analyse(fc), r1 = a1.analyse(fc);
+  const double ds = r1.derivatives.value.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < r1.derivatives.value.size(); ++i)
+    EXPECT_NEAR(r2.derivatives.value(i), r1.derivatives.value(i), 1e-10 * ds) << "entry " << i;
+  EXPECT_NEAR(r2.coefficients.CL, r1.coefficients.CL, 1e-10);
+  EXPECT_NEAR(r2.coefficients.CD, r1.coefficients.CD, 1e-10);
 }
 
 // COMPONENT: the end sections of two surfaces of one component that meet must coincide. A

@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -92,8 +94,10 @@ struct Study {
   Eigen::MatrixXd ref;
 };
 
-Study reference(Maker make) {
-  Study s;
+const Study& reference(Maker make) {
+  static std::map<Maker, Study> done;  // the tests below share the reference studies
+  if (const auto it = done.find(make); it != done.end()) return it->second;
+  Study& s = done[make];
   s.coarse_aligned = derivatives(make(Spanwise::aligned, 1, 2));
   s.fine_aligned = derivatives(make(Spanwise::aligned, 2, 4));
   EXPECT_TRUE(s.coarse_aligned.notes.empty() && s.fine_aligned.notes.empty());  // nothing to match
@@ -117,29 +121,38 @@ void check_paneling(const char* title, Maker make, Spanwise paneling, const Stud
       const double ec = std::abs(coarse.value(o, i) - st.ref(o, i)), ef = std::abs(fine.value(o, i) - st.ref(o, i));
       if (ec > tolerance(st.ref(o, i))) EXPECT_LT(ef, ec) << title << " " << name(fine, o, i);
     }
-  const double wc = worst(coarse, coarse.value, st.ref).first, wf = worst(fine, fine.value, st.ref).first;
-  EXPECT_LT(wf, 0.7 * wc) << title;
-  const Table coarse_off = derivatives(make(paneling, 1, 2), false), fine_off = derivatives(make(paneling, 2, 4), false);
-  print(title, fine,
-        st.ref, {{"aligned c", st.coarse_aligned.value}, {"aligned f", st.fine_aligned.value}, {"coarse", coarse.value},
-                 {"fine", fine.value}, {"extrapol.", extrapolated}, {"off coarse", coarse_off.value},
-                 {"off fine", fine_off.value}});
-  std::printf("panels: aligned %zu / %zu, matched %zu / %zu, unmatched %zu / %zu\n", st.coarse_aligned.panels,
-              st.fine_aligned.panels, coarse.panels, fine.panels, coarse_off.panels, fine_off.panels);
+  const auto wc = worst(coarse, coarse.value, st.ref), wf = worst(fine, fine.value, st.ref);
+  EXPECT_LT(wf.first, 0.7 * wc.first) << title;
+  std::printf("%s: worst error / tolerance: coarse %.2f (%s), fine %.2f (%s), extrapolated %.3f (%s)\n", title,
+              wc.first, wc.second.c_str(), wf.first, wf.second.c_str(), ratio, where.c_str());
+  std::vector<std::pair<std::string, Eigen::MatrixXd>> cols{{"aligned c", st.coarse_aligned.value},
+                                                             {"aligned f", st.fine_aligned.value},
+                                                             {"coarse", coarse.value},
+                                                             {"fine", fine.value},
+                                                             {"extrapol.", extrapolated}};
+  // The same panelings without matching, for the table only (FLEXSTAB_TABLES=1: four more
+  // solves per paneling; the assertions on unmatched panelings are in the test below).
+  if (std::getenv("FLEXSTAB_TABLES")) {
+    cols.push_back({"off coarse", derivatives(make(paneling, 1, 2), false).value});
+    cols.push_back({"off fine", derivatives(make(paneling, 2, 4), false).value});
+  }
+  print(title, fine, st.ref, cols);
+  std::printf("panels: aligned %zu / %zu, matched %zu / %zu\n", st.coarse_aligned.panels, st.fine_aligned.panels,
+              coarse.panels, fine.panels);
   for (const auto& n : fine.notes) std::printf("  note (fine): %s\n", n.c_str());
 }
 
 }  // namespace
 
 TEST(MultiSurface, CanardWingDerivativesDoNotDependOnHowTheStripsLineUp) {
-  const Study st = reference(canard);
+  const Study& st = reference(canard);
   check_paneling("canard-wing cosine", canard, Spanwise::cosine, st);
   check_paneling("canard-wing 5 vs 18", canard, Spanwise::mismatched, st);
   check_paneling("canard-wing 5 vs 16", canard16, Spanwise::mismatched, st);
 }
 
 TEST(MultiSurface, WingTTailFinDerivativesDoNotDependOnHowTheStripsLineUp) {
-  const Study st = reference(ttail);
+  const Study& st = reference(ttail);
   check_paneling("T-tail cosine", ttail, Spanwise::cosine, st);
   check_paneling("T-tail mismatched", ttail, Spanwise::mismatched, st);
 }
@@ -149,7 +162,7 @@ TEST(MultiSurface, WingTTailFinDerivativesDoNotDependOnHowTheStripsLineUp) {
 // matching misses the reference by a large factor in the control and rate derivatives,
 // and with matching lands within the ordinary first-order error of that coarse paneling.
 TEST(MultiSurface, WithoutMatchingTheMismatchedStripsMissByALargeFactor) {
-  const Study cw = reference(canard);
+  const Study& cw = reference(canard);
   const Eigen::Index elevator = 5;  // inputs alpha beta p q r, then elevator, aileron
   ASSERT_EQ(cw.coarse_aligned.inputs[elevator], "elevator");
   for (int wing_nspan : {18, 16}) {
@@ -166,7 +179,7 @@ TEST(MultiSurface, WithoutMatchingTheMismatchedStripsMissByALargeFactor) {
     print(("canard-wing 5 vs " + std::to_string(wing_nspan) + " (chord x1, span x1)").c_str(), on, cw.ref,
           {{"matched", on.value}, {"unmatched", off.value}});
   }
-  const Study tt = reference(ttail);
+  const Study& tt = reference(ttail);
   const Eigen::Index p = 2;  // roll rate
   const auto g = support::wing_ttail_fin(Spanwise::mismatched, 1, 18, 7, 1);
   const Table off = derivatives(g, false), on = derivatives(g);
