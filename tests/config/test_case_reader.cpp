@@ -217,6 +217,7 @@ TEST(CaseReader, ErrorEstimateIsOptInAndRefusesPerPanelCorrections) {
                "case.paneling.error_estimate", 15);
   expect_error(replace(kInline, "conditions:", "paneling: {error_estimate: maybe}\nconditions:"),
                "case.paneling.error_estimate", 15);
+}
 
 // paneling.strip_matching (geometry::PanelingOptions::strip_matching): on unless set false;
 // anything but a boolean is refused naming its line.
