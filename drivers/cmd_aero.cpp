@@ -123,6 +123,8 @@ void add_aero_command(CLI::App& app, Action& action) {
         });
       io::RunInfo info{geo.file, geo.title, mach, fine->panels.size(), aero.aic().system_sizes(),
                        aero.aic().uses_symmetry()};
+      // On stderr too, so that a JSON or AVL-format consumer still sees them.
+      for (const auto& w : result.warnings) std::cerr << "flexstab: warning: " << w << "\n";
       if (format == "json") {
         auto j = io::stability_json(result, aero, info);
         if (estimate) {

@@ -242,3 +242,20 @@ TEST(VortexForces, SupersonicLeadingEdgesKeepThePressureDragSubsonicOnesGetSucti
   EXPECT_LT(c.CDi, 0.8 * c.CL * std::tan(4.0 * kDeg));
   EXPECT_GT(c.CDi, 0.0);
 }
+
+// Where the edge suction is under-resolved the result says so: a pointed delta wing (A 2;
+// near-field drag 17% below the Trefftz plane at 4 x 6 panels, docs/theory.md "Forces")
+// warns, a rectangular wing (0.1%) does not, and neither does the linear model.
+TEST(VortexForces, NearFieldDragFarFromTrefftzWarns) {
+  const auto delta = support::delta_wing(2.0, 4, 6);
+  const auto ps = geometry::build_panels(delta);
+  const auto r = analysis::RigidAerodynamics(ps, config::reference_of(delta), 0.3).analyse(at(4.0));
+  ASSERT_EQ(r.warnings.size(), 1u) << r.coefficients.CDi << " " << *r.CDi_trefftz;
+  EXPECT_NE(r.warnings[0].find("Trefftz"), std::string::npos) << r.warnings[0];
+  const auto lin = analysis::RigidAerodynamics(ps, config::reference_of(delta), 0.3, 0.0, {}, {}, aero::ForceModel::linear);
+  EXPECT_TRUE(lin.analyse(at(4.0)).warnings.empty());
+
+  const auto rect = support::rectangular_wing(10.0, 4, 10, 1.0, 0.0);
+  const auto pr = geometry::build_panels(rect);
+  EXPECT_TRUE(analysis::RigidAerodynamics(pr, config::reference_of(rect), 0.3).analyse(at(4.0)).warnings.empty());
+}

@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "flexstab/aero/induced_velocity.hpp"
+#include <fmt/format.h>
+
 #include "flexstab/core/error.hpp"
 
 namespace flexstab::analysis {
@@ -263,6 +265,16 @@ StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
   if (mach_ < 1.0) {
     const Eigen::VectorXd c = combination(fc);
     r.CDi_trefftz = (c.transpose() * h_ * c)(0, 0);
+    // The vortex forces' near-field drag converges to the Trefftz-plane drag (docs/theory.md,
+    // "Forces"); far from it, the leading- and side-edge suction is under-resolved (pointed
+    // tips converge slowly), and so are the side forces and yawing moments that come from it.
+    const double cdi = r.coefficients.CDi, cdff = *r.CDi_trefftz;
+    if (aero::is_vortex(unit_.forces) && cdff > 1e-5 && std::abs(cdi - cdff) > 0.05 * cdff)
+      r.warnings.push_back(fmt::format(
+          "near-field induced drag CDi {:.6f} differs from the Trefftz-plane CDff {:.6f} by {:.1f}% (more than 5%): "
+          "the edge suction is under-resolved at this paneling (pointed tips converge slowly); refine, or run "
+          "with --error-estimate",
+          cdi, cdff, 100.0 * (cdi - cdff) / cdff));
   }
   const double cla = r.derivatives.get("CL", "alpha"), cma = r.derivatives.get("Cm", "alpha");
   const double scale = r.derivatives.value.cwiseAbs().maxCoeff();

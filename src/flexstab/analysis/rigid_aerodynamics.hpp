@@ -53,6 +53,10 @@ struct StabilityResult {
   /// Trefftz-plane induced drag of the same pressures (subsonic only), beside the force
   /// model's CDi: the far-field check of the near-field drag.
   std::optional<double> CDi_trefftz;
+  /// Where the result is less trustworthy than usual, said in a sentence each (reports
+  /// print them): the near-field drag of the vortex forces more than 5% from the Trefftz
+  /// plane (edge suction under-resolved).
+  std::vector<std::string> warnings;
 };
 
 /// User increments to the coefficients (empirical data): constants (names CL CD CY Cl Cm

@@ -40,6 +40,7 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
   j["CDi"] = finite(c.CDi, "CDi");
   // Trefftz-plane induced drag of the same pressures (subsonic only).
   j["CDff"] = r.CDi_trefftz ? nlohmann::json(finite(*r.CDi_trefftz, "CDff")) : nlohmann::json(nullptr);
+  j["warnings"] = r.warnings;
   j["CY"] = finite(c.CY, "CY");
   j["Cl"] = finite(c.Cl, "Cl");
   j["Cm"] = finite(c.Cm, "Cm");
@@ -100,6 +101,7 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
                      (*r.x_np - ref.point.x()) / ref.cref);
   else
     s += "\n  Neutral point: none (CL_alpha = 0)\n";
+  for (const auto& w : r.warnings) s += "  warning: " + w + "\n";
   return s;
 }
 
