@@ -110,6 +110,7 @@ void CoefficientModel::set_unit_solutions(UnitSolutions unit) {
   const Eigen::MatrixXd& u = unit_.dcp;
   if (!u.allFinite())
     throw AnalysisError("lifting-pressure solution has non-finite values at Mach " + std::to_string(mach_));
+  profile_ = profile_drag_strips(ps_, ref_, u);
   const aero::ForceMaps maps = aero::build_force_maps(ps_, ref_);
   const Eigen::MatrixXd g = maps.circulation * u;
   h_ = g.transpose() * maps.trefftz * g;
@@ -196,15 +197,23 @@ void CoefficientModel::evaluate(const T* s, T* out) const {
     // Drag along the x stability axis (as AVL), cos(alpha) aft and sin(alpha) up.
     cdi = cf(0) * cos(alpha) + cf(2) * sin(alpha);
   }
+  // Profile drag (CDCL) of the strips, added to the forces and moments as AVL adds its
+  // viscous strip forces (aero.f SFFORC); CDv is its part of CD, along the same axis.
+  Eigen::Matrix<T, 3, 1> fv, mv;
+  profile_drag_forces(profile_, c, fv, mv);
+  const T cdv = fv(0) * cos(alpha) + fv(2) * sin(alpha);
+  cf += fv;
+  cm += mv;
   const T cl = -cf(0) * sin(alpha) + cf(2) * cos(alpha);
   const T clb = -cm(0) / T(ref_.bref), cmb = cm(1) / T(ref_.cref), cnb = -cm(2) / T(ref_.bref);
   out[0] = cl;
-  out[1] = T(cdp_) + cdi;
+  out[1] = T(cdp_) + cdi + cdv;
   out[2] = cdi;
   out[3] = cf(1);
   out[4] = clb * cos(alpha) + cnb * sin(alpha);
   out[5] = cmb;
   out[6] = cnb * cos(alpha) - clb * sin(alpha);
+  out[7] = cdv;
   if (!increments_.empty())
     for (int o = 0; o < 7; ++o) {
       out[o] += T(inc0_(o));
@@ -220,12 +229,12 @@ std::vector<double> state_of(const FlightCondition& fc, std::size_t m) {
   for (std::size_t q = 0; q < m; ++q) s.push_back(fc.delta.empty() ? 0.0 : fc.delta[q]);
   return s;
 }
-Coefficients pack(const double* o) { return {o[0], o[1], o[2], o[3], o[4], o[5], o[6]}; }
+Coefficients pack(const double* o) { return {o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]}; }
 }  // namespace
 
 Coefficients CoefficientModel::coefficients(const FlightCondition& fc) const {
   const auto s = state_of(fc, control_count());
-  double o[7];
+  double o[8];
   evaluate(s.data(), o);
   return pack(o);
 }
@@ -255,7 +264,7 @@ StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
   for (std::size_t v = 0; v < s.size(); ++v) {
     std::vector<C> sc(s.begin(), s.end());
     sc[v] += C(0.0, h);
-    C o[7];
+    C o[8];
     evaluate(sc.data(), o);
     const int map[6] = {0, 1, 3, 4, 5, 6};  // CL CD CY Cl Cm Cn
     for (int k = 0; k < 6; ++k) r.derivatives.value(k, static_cast<Eigen::Index>(v)) = o[map[k]].imag() / h;

@@ -18,6 +18,7 @@
 #include "flexstab/aero/corrections.hpp"
 #include "flexstab/aero/forces.hpp"
 #include "flexstab/aero/vortex_forces.hpp"
+#include "flexstab/analysis/profile_drag_forces.hpp"
 
 namespace flexstab::analysis {
 
@@ -29,9 +30,13 @@ struct FlightCondition {
 
 /// CDi is the induced drag of the force model: the near-field drag of the vortex forces
 /// (leading-edge suction included), or, with linear forces, the Trefftz-plane drag
-/// (subsonic) or the near-field pressure drag (supersonic). CD = CDp + CDi.
+/// (subsonic) or the near-field pressure drag (supersonic). CDv is the profile drag of the
+/// strips with a CDCL polar (analysis/profile_drag_forces.hpp; 0 without polars), along the
+/// same x stability axis. CD = CDp + CDi + CDv; the strips' profile-drag forces are also in
+/// CL, CY and the moments (with rates or sideslip; AVL's viscous strip forces).
 struct Coefficients {
   double CL = 0, CD = 0, CDi = 0, CY = 0, Cl = 0, Cm = 0, Cn = 0;
+  double CDv = 0;
 };
 
 /// d(output)/d(input): outputs CL CD CY Cl Cm Cn; inputs alpha beta p q r, then controls.
@@ -124,7 +129,7 @@ class CoefficientModel {
   template <class T>
   Eigen::Matrix<T, Eigen::Dynamic, 1> combination(const T* state) const;
   template <class T>
-  void evaluate(const T* state, T* out) const;  ///< out: CL CD CDi CY Cl Cm Cn
+  void evaluate(const T* state, T* out) const;  ///< out: CL CD CDi CY Cl Cm Cn CDv
 
   const geometry::PanelSet& ps_;
   aero::Reference ref_;
@@ -136,6 +141,8 @@ class CoefficientModel {
   Eigen::MatrixXd h_;
   // Vortex forces: the quadratic forms.
   aero::QuadraticForces q_;
+  // Profile drag of the strips with a CDCL polar (both force models).
+  ProfileDragStrips profile_;
   CoefficientIncrements increments_;
   Eigen::Matrix<double, 7, 1> inc0_ = Eigen::Matrix<double, 7, 1>::Zero();  ///< CL CD CDi CY Cl Cm Cn
   Eigen::MatrixXd incd_;  ///< 7 x state: derivative increments

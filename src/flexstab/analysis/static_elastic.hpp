@@ -64,6 +64,12 @@ struct ElasticReference {
 /// load map being the vortex forces linearized there. Its pressures are affine in c
 /// (UnitSolutions::offset). At a reference without lift the linearized load map is the
 /// linear one; the divergence pressure is that of the linear map (the unloaded state).
+///
+/// Profile drag (CDCL polars, analysis/profile_drag_forces.hpp) is in the coefficients,
+/// evaluated by CoefficientModel on the elastic pressures (each strip's cl includes its
+/// elastic increment), as a force on the undeformed strips; it is not in the loads on the
+/// structure (F above): it is small, acts along the flow (chordwise, where the structure
+/// is stiff) and is quadratic in cl, so the linear load map cannot carry it.
 class StaticElastic : public CoefficientModel {
  public:
   /// AnalysisError, naming q_D, when q is at or beyond the divergence dynamic pressure.

@@ -32,8 +32,8 @@ struct Strip {
   /// CLAF at midspan, chord-weighted between the sections as AVL interpolates it (amake.f):
   /// the strip's 2-D lift slope is claf x 2 pi (subsonic) or claf x 4 / B (supersonic).
   double claf = 1.0;
-  /// Profile-drag polar at midspan (AVL CLCD of the strip; empty: no profile drag). Use it
-  /// with config::profile_cd.
+  /// Profile-drag polar at midspan (AVL CLCD of the strip; empty: no profile drag): the
+  /// law is config::profile_cd, the strip's drag force analysis/profile_drag_forces.hpp.
   config::ProfilePolar polar;
 };
 
