@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the AVL reference results in tests/data/avl_reference/ from the
-# decks (*.avl) and AVL command scripts (*.run) there.
+# decks (*.avl) and AVL command scripts (*.run) there (ST, FT and SB outputs:
+# *.st, *.ft, *.sb).
 #
 #   tools/avl-reference.sh /path/to/avl
 #
@@ -8,7 +9,7 @@
 # tests/data/avl_reference/README.md (double precision, stock array limits).
 # This script does not download or build AVL, and CI never runs it.
 #
-# Every *.st / *.ft file in the folder is deleted first (AVL asks "Append/
+# Every *.st / *.ft / *.sb file in the folder is deleted first (AVL asks "Append/
 # Overwrite/Cancel" when an output file exists, which would derail the command
 # script), then each deck's script is fed to AVL on stdin, from inside the folder
 # so the file names in the scripts are relative.  AVL's screen output goes to
@@ -30,13 +31,13 @@ dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/data/avl_reference"
 cd "$dir"
 logs=$(mktemp -d "${TMPDIR:-/tmp}/avl-reference.XXXXXX")
 
-rm -f -- *.st *.ft
+rm -f -- *.st *.ft *.sb
 
 status=0
 for run in *.run; do
   deck=${run%.run}
-  # the output files the script asks for: the argument of every ST / FT line
-  expected=$(awk '$1 == "ST" || $1 == "FT" { print $2 }' "$run")
+  # the output files the script asks for: the argument of every ST / FT / SB line
+  expected=$(awk '$1 == "ST" || $1 == "FT" || $1 == "SB" { print $2 }' "$run")
   if ! "$avl" < "$run" > "$logs/$deck.log" 2>&1; then
     echo "$deck: avl exited with an error (log: $logs/$deck.log)" >&2
     status=1
@@ -56,7 +57,7 @@ done
 
 if [[ $status -eq 0 ]]; then
   rm -rf -- "$logs"
-  echo "done: $(ls *.st *.ft | wc -l) files in $dir"
+  echo "done: $(ls *.st *.ft *.sb | wc -l) files in $dir"
 else
   echo "some runs failed; logs kept in $logs" >&2
 fi

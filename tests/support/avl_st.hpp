@@ -1,7 +1,8 @@
 // A small reader of AVL's stability-derivative file (OPER command ST, SUBROUTINE DERMATS of
-// aoutput.f) and of flexstab's `aero --format avl`, which prints the same layout: every
-// "NAME = value" on a line, split into the total-forces part and the part after
-// "Stability-axis derivatives...". Lines starting with '#' in the first column are
+// aoutput.f; also the body-axis file of command SB, DERMATB) and of flexstab's `aero --format
+// avl`, which prints the same layout: every "NAME = value" on a line, split into the
+// total-forces part and the part after "Stability-axis derivatives..." (SB: "Geometry-axis
+// derivatives..."). Lines starting with '#' in the first column are
 // flexstab's header (AVL's own "     # Surfaces" lines are indented) and are skipped. The
 // spiral-stability line "Clb Cnr / Clr Cnb  = v" is read as the key "Clb Cnr / Clr Cnb".
 #pragma once
@@ -26,7 +27,10 @@ inline AvlStFile read_avl_st(const std::string& text) {
   static const std::string spiral = "Clb Cnr / Clr Cnb";
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '#') continue;
-    if (line.find("Stability-axis derivatives") != std::string::npos) after = true;
+    // ST's heading, or SB's (DERMATB: body-axis derivatives, headed "Geometry-axis").
+    if (line.find("Stability-axis derivatives") != std::string::npos ||
+        line.find("Geometry-axis derivatives") != std::string::npos)
+      after = true;
     auto& into = after ? f.derivatives : f.totals;
     if (const auto at = line.find(spiral); at != std::string::npos) {
       into[spiral] = std::stod(line.substr(line.find('=', at) + 1));

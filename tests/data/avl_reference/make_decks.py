@@ -179,17 +179,34 @@ decks["delta_pointed"] = (
     + surface("Wing", NC_W, 1.0, NS_W, 1.0)
     + section(0, 0, 0, 1, 0) + section(1, 0.5, 0, 0, 0))
 
+# g. rect_a10 with a CDCL profile-drag polar on both sections (AVL 3.32 reads CDCL
+# only after a SECTION).  The three points (CLneg, CDneg), (CLcdmin, CDmin),
+# (CLpos, CDpos) put the minimum-drag point inside the range of strip cl, so the
+# strips at alpha 2..8 use both parabolas of cdcl.f.
+CDCL = "CDCL\n#CL1   CD1    CL2   CD2    CL3   CD3\n-0.5  0.012  0.3  0.008  1.2  0.02\n"
+decks["rect_a10_cdcl"] = (
+    header("rect_a10_cdcl: rect_a10 with a CDCL profile-drag polar", 10, 1, 10, 0.25)
+    + surface("Wing", NC_W, 1.0, NS_W, 1.0)
+    + section(0, 0, 0, 1, 0, extra=CDCL) + section(0, 5, 0, 1, 0, extra=CDCL))
+
 # ---- run scripts --------------------------------------------------------------
 ALPHAS = {"rect_a10": [0, 2, 4, 6, 8], "swept_a8": [0, 2, 4, 6, 8],
           "wing_ttail_fin": [0, 2, 4, 6, 8], "twisted_taper": [0, 4],
           "twisted_taper_sections": [0, 4], "canard_wing": [0, 4],
-          "delta_pointed": [4]}
+          "delta_pointed": [4], "rect_a10_cdcl": [2, 4, 6, 8]}
 M05 = {"rect_a10", "swept_a8"}
 CORE0 = {"canard_wing": [0, 4], "wing_ttail_fin": [4]}
+# Decks whose points also write SB (body-axis derivatives, 6 decimals: the CX and CZ
+# derivatives give CD_alpha, which ST does not print), and are then rerun with AVL's
+# viscous forces switched off (OPER option V) for the inviscid part alone.
+SB = {"rect_a10_cdcl": [2, 6]}
 
 
-def point(deck, tag, a):
-    return f"A A {a}\nX\nST {deck}{tag}_a{a}.st\nFT {deck}{tag}_a{a}.ft\n"
+def point(deck, tag, a, sb=False):
+    out = f"A A {a}\nX\nST {deck}{tag}_a{a}.st\nFT {deck}{tag}_a{a}.ft\n"
+    if sb:
+        out += f"SB {deck}{tag}_a{a}.sb\n"
+    return out
 
 
 for deck, text in decks.items():
@@ -197,7 +214,7 @@ for deck, text in decks.items():
         fh.write(text)
     run = f"LOAD {deck}.avl\nOPER\n"
     for a in ALPHAS[deck]:
-        run += point(deck, "", a)
+        run += point(deck, "", a, a in SB.get(deck, []))
     if deck in M05:
         # M: run-case parameter menu, MN: Mach number, blank line: back to OPER
         run += "M\nMN 0.5\n\n" + point(deck, "_M05", 4) + "M\nMN 0.0\n\n"
@@ -207,6 +224,11 @@ for deck, text in decks.items():
         run += "O\nC 0.0\n\n"
         for a in CORE0[deck]:
             run += point(deck, "_core0", a)
+    if deck in SB:
+        # O: options menu, V: toggle viscous (profile) forces off; blank line: back
+        run += "O\nV\n\n"
+        for a in SB[deck]:
+            run += point(deck, "_inviscid", a, True)
     run += "\nQUIT\n"
     with open(os.path.join(HERE, deck + ".run"), "w") as fh:
         fh.write(run)
