@@ -240,3 +240,28 @@ TEST(AeroCommand, ErrorEstimateJsonIsTheLibrarysTwoPanelingsCombined) {
   EXPECT_FALSE(e["CY_alpha"].contains("warning"));
   EXPECT_EQ(j["error_estimate_levels"]["refine"], nlohmann::json({0.25, 0.125, 0.0625}));
 }
+
+// Profile drag (CDCL, docs/output.md): the JSON has CDv where the geometry has polars, and
+// CD = CDp + CDi + CDv; the table prints a CDv line; --format avl's CDvis is CD - CDi (AVL's
+// CDvis: profile drag plus CDp). Without polars there is no CDv key and no such line.
+TEST(AeroCommand, ProfileDragIsReportedAsCDvWhereThereIsSome) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  const std::string args = reference("rect_a10_cdcl.avl") + " --alpha 6 --refine 0.25";
+  const Ran json = run_aero(args + " --json"), table = run_aero(args), avl = run_aero(args + " --format avl");
+  ASSERT_EQ(json.status, 0) << json.err;
+  ASSERT_EQ(table.status, 0) << table.err;
+  ASSERT_EQ(avl.status, 0) << avl.err;
+  const auto j = nlohmann::json::parse(json.out);
+  ASSERT_TRUE(j.contains("CDv"));
+  const double cdv = j["CDv"];
+  EXPECT_GT(cdv, 0.008);  // at least CDmin over the whole wing
+  EXPECT_NEAR(j["CD"].get<double>(), j["CDi"].get<double>() + cdv, 1e-12);  // CDp = 0 in this deck
+  EXPECT_NE(table.out.find("CDv "), std::string::npos) << table.out;
+  EXPECT_NEAR(support::read_avl_st(avl.out).totals.at("CDvis"), cdv, kF10_5);
+
+  const Ran plain = run_aero(reference("rect_a10.avl") + " --alpha 6 --refine 0.25 --json");
+  const Ran plain_table = run_aero(reference("rect_a10.avl") + " --alpha 6 --refine 0.25");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("CDv"));
+  EXPECT_EQ(plain_table.out.find("CDv "), std::string::npos);
+}

@@ -87,7 +87,7 @@ std::string avl_stability_file(const analysis::StabilityResult& r, const analysi
   s += "# Here, as AVL: alpha, beta and rate derivatives per radian and per unit p'b/2V, qc/2V, r'b/2V\n";
   s += "# (unchanged); control derivatives PER DEGREE, their Cl and Cn about the body axes;\n";
   s += "# Cl', Cn' stability axes; Cltot, Cntot, CXtot, CZtot body axes (standard orientation).\n";
-  s += fmt::format("# # Vortices: flexstab's panels. CDvis = CD - CDi. {}\n",
+  s += fmt::format("# # Vortices: flexstab's panels. CDvis = CD - CDi = CDp + CDv (CDv: CDCL profile drag). {}\n",
                    subsonic ? "CDff, CDffd: flexstab's Trefftz-plane drag."
                             : "Supersonic: CDff, CDffd are the near-field drag CDi (no Trefftz plane).");
   s += "# e, ed = (CL^2 + CY^2)/(pi A CDff) with flexstab's near-field CL, CY (no CLff, CYff computed).\n";

@@ -61,6 +61,7 @@ void write_case_results(const std::string& path, const std::string& title, const
     const auto& k = r.stability.coefficients;
     c.attribute("CL", k.CL); c.attribute("CD", k.CD); c.attribute("CDi", k.CDi); c.attribute("CY", k.CY);
     c.attribute("Cl", k.Cl); c.attribute("Cm", k.Cm); c.attribute("Cn", k.Cn);
+    if (k.CDv != 0.0) c.attribute("CDv", k.CDv);  // profile drag of the CDCL strips
     c.attribute("CL0", r.stability.at_zero.CL); c.attribute("Cm0", r.stability.at_zero.Cm);
     if (r.stability.x_np) c.attribute("x_np", *r.stability.x_np);
     auto d = g.group("derivatives");

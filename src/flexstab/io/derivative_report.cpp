@@ -38,6 +38,8 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
   j["CL"] = finite(c.CL, "CL");
   j["CD"] = finite(c.CD, "CD");
   j["CDi"] = finite(c.CDi, "CDi");
+  // Profile drag of the CDCL strips (CD = CDp + CDi + CDv); only where there is some.
+  if (c.CDv != 0.0) j["CDv"] = finite(c.CDv, "CDv");
   // Trefftz-plane induced drag of the same pressures (subsonic only).
   j["CDff"] = r.CDi_trefftz ? nlohmann::json(finite(*r.CDi_trefftz, "CDff")) : nlohmann::json(nullptr);
   j["CY"] = finite(c.CY, "CY");
@@ -84,6 +86,9 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
                        : "linear (pressure times normal; CDi Trefftz plane subsonic, pressure supersonic)");
   s += fmt::format("  CL  {:11.6f}   CD  {:11.6f}   CDi {:11.6f}   CY  {:11.6f}\n", c.CL, c.CD, c.CDi, c.CY);
   if (r.CDi_trefftz) s += fmt::format("  CDff {:10.6f}   (Trefftz plane)\n", *r.CDi_trefftz);
+  if (c.CDv != 0.0)
+    s += fmt::format("  CDv {:11.6f}   CDp {:11.6f}   (profile drag: CDCL polars; CDp of the geometry file)\n", c.CDv,
+                     aero.cdp());
   s += fmt::format("  Cl  {:11.6f}   Cm  {:11.6f}   Cn  {:11.6f}   (stability axes)\n", c.Cl, c.Cm, c.Cn);
   s += fmt::format("  CL0 {:11.6f}   CD0 {:11.6f}   Cm0 {:11.6f}\n\n", r.at_zero.CL, r.at_zero.CD, r.at_zero.Cm);
   s += "  Stability derivatives, stability axes, per radian (rates p b/2V, q c/2V, r b/2V)\n";
