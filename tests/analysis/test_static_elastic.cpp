@@ -39,10 +39,12 @@ struct ElasticWing {
 };
 
 /// Semi-span l (m), `elements` beam elements per half, `nspan` strips per half.
+/// With `polar`, every section carries that CDCL profile-drag polar.
 std::unique_ptr<ElasticWing> elastic_wing(double l, int elements, int nspan, int nchord, double root_mass = 0.0,
-                                          double mach = 0.0) {
+                                          double mach = 0.0, const config::ProfilePolar& polar = {}) {
   auto w = std::make_unique<ElasticWing>();
   w->geometry = support::rectangular_wing(2.0 * l, nchord, nspan);
+  for (auto& sec : w->geometry.surfaces[0].sections) sec.cdcl = polar;
   w->geometry.xyzref = {0.25, 0.0, 0.0};
   w->panels = geometry::build_panels(w->geometry);
   structure::BeamProperties p;
@@ -181,4 +183,30 @@ TEST(StaticElastic, ConditionAtOrBeyondDivergenceIsRefusedWithQD) {
     EXPECT_NE(std::string(e.what()).find("divergence dynamic pressure"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(fmt::format("{:.6g}", qD)), std::string::npos) << e.what();
   }
+}
+
+// Profile drag (CDCL) of the static-elastic airplane (analysis/static_elastic.hpp): the
+// coefficient model evaluates it on the elastic pressures, so each strip's cl carries its
+// elastic increment. Against the hand sum over the strips of the elastic airplane's own
+// pressures, cd(cl) A / Sref with cl = sum dCp A / sum A (AVL 3.32 aero.f SFFORC; cdcl.f's
+// law, config::profile_cd), and different from the rigid wing's (wash-in raises the cl).
+TEST(StaticElastic, ProfileDragIsEvaluatedOnTheElasticPressures) {
+  config::ProfilePolar polar;
+  polar.v = {-0.5, 0.012, 0.3, 0.008, 1.2, 0.02};
+  const auto w = elastic_wing(4.0, 8, 8, 4, 0.0, 0.0, polar);
+  const Eigen::MatrixXd G = structure::fixed_free_flexibility(w->assembled, w->root);
+  const analysis::StaticElastic se(*w->ops, G, 0.4 * analysis::divergence_pressure(*w->ops, G));
+  analysis::FlightCondition fc;
+  fc.alpha = 6.0 * std::numbers::pi / 180.0;
+  const Eigen::VectorXd dcp = se.pressures(fc);
+  double hand = 0;
+  for (const auto& st : w->panels.strips) {
+    double load = 0, area = 0;
+    for (int i = st.first_panel; i < st.first_panel + st.panel_count; ++i) load += dcp[i] * w->panels.area[i], area += w->panels.area[i];
+    hand += config::profile_cd(st.polar, load / area) * area / w->geometry.sref;
+  }
+  const auto c = se.coefficients(fc);
+  EXPECT_NEAR(c.CDv, hand, 1e-12);
+  EXPECT_NEAR(c.CD, c.CDi + hand, 1e-12);
+  EXPECT_GT(c.CDv - w->rigid->coefficients(fc).CDv, 1e-4);
 }

@@ -24,8 +24,9 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// Wing (chord 1, span 6, 2 deg incidence) with ailerons, an all-moving tail (chord 0.5,
-/// span 2, 4 chords aft), a fin with a rudder and a vertical plate ahead; metres.
-config::AvlGeometry wing_tail(double xcg) {
+/// span 2, 4 chords aft), a fin with a rudder and a vertical plate ahead; metres. With
+/// `wing_polar`, the wing's sections carry a CDCL profile-drag polar.
+config::AvlGeometry wing_tail(double xcg, const config::ProfilePolar& wing_polar = {}) {
   auto g = support::header(6.0, 1.0, 6.0, xcg);
   config::AvlSurface wing;
   wing.name = "wing";
@@ -35,6 +36,7 @@ config::AvlGeometry wing_tail(double xcg) {
   wing.sections = {support::section(0, 0, 0, 1.0, 12, 0.0, 2.0), support::section(0, 3, 0, 1.0, 0, 0.0, 2.0)};
   wing.sections[0].controls = {ail};
   wing.sections[1].controls = {ail};
+  for (auto& sec : wing.sections) sec.cdcl = wing_polar;
   config::AvlSurface tail;
   tail.name = "tail";
   tail.nchord = 4;
@@ -66,7 +68,8 @@ struct Airplane {
   config::AvlGeometry g;
   geometry::PanelSet ps;
   std::unique_ptr<analysis::RigidAerodynamics> aero;
-  explicit Airplane(double xcg) : g(wing_tail(xcg)), ps(geometry::build_panels(g)) {
+  explicit Airplane(double xcg, const config::ProfilePolar& wing_polar = {})
+      : g(wing_tail(xcg, wing_polar)), ps(geometry::build_panels(g)) {
     aero = std::make_unique<analysis::RigidAerodynamics>(ps, config::reference_of(g), 0.3, 0.0);
   }
 };
@@ -280,4 +283,41 @@ TEST(Trim, GivenThrustSolvesThePathAngleThatAGivenPathAngleNeeds) {
   auto weak = target(50.0);
   weak.thrust = 1e6;  // far more than the weight: no steady path
   EXPECT_THROW(analysis::trim_symmetric(*a.aero, weak, {}), AnalysisError);
+}
+
+// Profile drag (CDCL) is in the trimmed drag and so in the thrust: at the trimmed state the
+// drag is CDi + sum cd(cl_strip) A_strip / Sref over the wing's strips, evaluated here from
+// the trimmed pressures (strip cl = sum dCp A / sum A, AVL 3.32 aero.f SFFORC; cdcl.f's law,
+// config::profile_cd; level flight: no rates, no sideslip, so each strip's drag is along the
+// wind).
+TEST(Trim, TrimmedDragAndThrustIncludeTheWingsProfileDrag) {
+  config::ProfilePolar polar;
+  polar.v = {-0.5, 0.012, 0.3, 0.008, 1.2, 0.02};
+  const Airplane a(0.30, polar), plain(0.30);
+  const auto t = target(50.0);
+  const auto r = analysis::trim_symmetric(*a.aero, t, {});
+  const auto r0 = analysis::trim_symmetric(*plain.aero, t, {});
+  const Eigen::VectorXd dcp = a.aero->pressures(r.condition);
+  double cdv = 0;
+  int strips = 0;
+  for (const auto& st : a.ps.strips) {
+    if (st.polar.empty()) continue;
+    double load = 0, area = 0;
+    for (int i = st.first_panel; i < st.first_panel + st.panel_count; ++i) load += dcp[i] * a.ps.area[i], area += a.ps.area[i];
+    cdv += config::profile_cd(st.polar, load / area) * area / 6.0;
+    EXPECT_EQ(a.ps.surfaces[st.surface].avl_index, 0);  // the wing or its image
+    ++strips;
+  }
+  int wing_strips = 0;  // both halves, as strip matching cut them
+  for (const auto& sf : a.ps.surfaces)
+    if (sf.avl_index == 0) wing_strips += sf.strip_count;
+  ASSERT_EQ(strips, wing_strips);
+  EXPECT_GT(cdv, 0.008);
+  EXPECT_NEAR(r.coefficients.CDv, cdv, 1e-12);
+  EXPECT_NEAR(r.coefficients.CD, r.coefficients.CDi + cdv, 1e-12);
+  EXPECT_NEAR(r.thrust, (r.coefficients.CDi + cdv) * t.dynamic_pressure * 6.0, 1e-9);
+  EXPECT_LT(std::abs(r.lift_residual), 1e-12);
+  EXPECT_LT(std::abs(r.moment_residual), 1e-12);
+  // Against the plain airplane's trim: the same lift, so nearly the same induced drag.
+  EXPECT_NEAR(r.thrust - r0.thrust, cdv * t.dynamic_pressure * 6.0, 0.01 * cdv * t.dynamic_pressure * 6.0);
 }
