@@ -28,9 +28,11 @@
 //
 // Loop structure: OpenMP over (panel, chunk of points) work items; for each item the panel
 // constants are computed once, then three passes over the chunk: a branch-free, SIMD pass
-// that forms all algebraic arguments, a scalar pass for the 6 transcendental calls (libm has
-// no portable vector versions without -ffast-math), and a SIMD pass that combines and
-// writes the contiguous tile column. Scratch lives on the stack; nothing is allocated.
+// that forms all algebraic arguments, a pass for the 6 transcendental calls (the four
+// logarithms vectorized, kernels/simd_math.hpp; the two atan2 libm calls), and a SIMD pass
+// that combines and writes the contiguous tile column; all three compiled per instruction
+// set (AVX-512, AVX2, SSE2) and picked at run time. Scratch lives on the stack; nothing is
+// allocated.
 // GCC vectorizes the algebra pass only with -fno-math-errno -fno-trapping-math (both
 // result-neutral here; not set by the project's CMake): see the theory doc, section 11.
 #include "kernels/panel_influence.hpp"
@@ -234,23 +236,8 @@ void pass_algebra(const PanelFrame& f, const double* px, const double* py, const
   }
 }
 
-// Pass 2 (scalar libm): the six transcendental evaluations, in place.
-void pass_transcendental(std::size_t n, Scratch& s) {
-  for (std::size_t k = 0; k < n; ++k) {
-    s.arg_le[k] = std::log1p(s.arg_le[k]);
-    s.arg_te[k] = std::log1p(s.arg_te[k]);
-    // The side edges enter only as L_b - L_a (S13): one log of the ratio (1 + A_b)/(1 + A_a),
-    // through log1p when that is near 1 (far field, where the difference cancels), directly
-    // otherwise (near a side edge one of them is ~1e20 and log1p(-1 + tiny) would lose it).
-    const double qs = (s.arg_b[k] - s.arg_a[k]) / (1.0 + s.arg_a[k]);
-    s.arg_b[k] = std::fabs(qs) < 0.5 ? std::log1p(qs) : std::log((1.0 + s.arg_b[k]) / (1.0 + s.arg_a[k]));
-    // ln(g4/g3), same reasoning: the accurately formed (g4 - g3)/g3 when the ratio is near 1.
-    const double qw = s.wake_diff[k] / s.wake_g3[k];
-    s.wake_diff[k] = std::fabs(qw) < 0.5 ? std::log1p(qw) : std::log(s.wake_g4[k] / s.wake_g3[k]);
-    s.zp_re[k] = std::atan2(s.zp_im[k], s.zp_re[k]);  // Theta_P = half solid angle of panel
-    s.zw_re[k] = std::atan2(s.zw_im[k], s.zw_re[k]);  // Theta_W = same for the wake strip
-  }
-}
+// Pass 2, the six transcendental evaluations in place, is pass_transcendental_nw below
+// (four vectorized logarithms, two libm atan2), shared with the normalwash full path.
 
 // Pass 3 (SIMD): combine (S11)-(S13), scale to per-unit-dCp physical velocity, rotate to
 // global axes and store the tile column.
@@ -278,42 +265,6 @@ void pass_combine(const PanelFrame& f, std::size_t n, const Scratch& s, double* 
 
 }  // namespace
 
-void velocity_tile_subsonic(const Panels& panels, const Points& points, double mach, Block block,
-                            VelocityTile out) {
-  if (!(mach >= 0.0 && mach < 1.0))
-    throw std::domain_error("velocity_tile_subsonic: Mach number " + std::to_string(mach) +
-                            " is not in [0, 1)");
-  if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
-  const double beta = std::sqrt((1.0 - mach) * (1.0 + mach));
-  const double inv_beta = 1.0 / beta;
-  const std::size_t npts = block.i1 - block.i0;
-  const std::size_t npan = block.j1 - block.j0;
-  const std::size_t nchunks = (npts + kChunk - 1) / kChunk;
-  const long long nwork = static_cast<long long>(npan * nchunks);
-
-  // One work item = (panel, chunk of points): parallel for tall, wide and square tiles alike.
-  // Tiny tiles (tests, single columns) stay serial: waking a team costs more than the work.
-#pragma omp parallel for schedule(static) if (npts * npan >= 4096)
-  for (long long item = 0; item < nwork; ++item) {
-    const std::size_t jj = static_cast<std::size_t>(item) / nchunks;
-    const std::size_t chunk = static_cast<std::size_t>(item) % nchunks;
-    const std::size_t j = block.j0 + jj;
-    const std::size_t k0 = chunk * kChunk;
-    const std::size_t n = std::min(kChunk, npts - k0);
-    const std::size_t col = jj * out.ld + k0;
-    const PanelFrame f = make_frame(panels, j, inv_beta, beta);
-    if (f.degenerate) {
-      for (std::size_t k = 0; k < n; ++k) out.u[col + k] = out.v[col + k] = out.w[col + k] = 0.0;
-      continue;
-    }
-    Scratch s;
-    const std::size_t i = block.i0 + k0;
-    pass_algebra(f, points.x + i, points.y + i, points.z + i, n, s);
-    pass_transcendental(n, s);
-    pass_combine(f, n, s, out.u + col, out.v + col, out.w + col);
-  }
-}
-
 // ---------------------------------------------------------------------------------------
 // Normalwash only: n . (u, v, w) for the AIC.
 //
@@ -323,7 +274,7 @@ void velocity_tile_subsonic(const Panels& panels, const Points& points, double m
 // The panel normal n_p and e_s have no x component, and the AIC's control-point normals are
 // mean-plane normals (nx = 0); for two panels of one plane n . e_s is exactly 0 (same rounded
 // sy, sz). Such a pair needs v_n (S13) alone: no solid angles (the 4 complex products and both
-// atan2 of pass_algebra / pass_transcendental), only the four logarithms and the side-edge
+// atan2 of pass_algebra / pass_transcendental_nw), only the four logarithms and the side-edge
 // algebra; a logarithm whose coefficient in (S13) is zero for the panel (tL = 0: unswept
 // leading edge; tL = tT: parallel edges) is not evaluated. With the logarithms of
 // simd_math.hpp the whole pair is one SIMD loop. A chunk in which any point needs u or v_s
@@ -354,7 +305,7 @@ inline void log1p_parts(double a, double& u, double& c) {
 }
 
 // ln((1 + A_b)/(1 + A_a)) as (u, c): log1p of (A_b - A_a)/(1 + A_a) near 1, the ratio itself
-// otherwise (as pass_transcendental; near a side edge one of them is ~1e20). Both
+// otherwise (near a side edge one of them is ~1e20 and log1p(-1 + tiny) would lose it). Both
 // candidates are formed and then selected, so the loop stays one vector loop.
 inline void log_ratio_parts(double diff_over_den, double ratio, double& u, double& c) {
   double u1, c1;
@@ -482,7 +433,8 @@ NormalOnlyFn pick_normal_only() {
 
 // Full passes' transcendental step with the four logarithms vectorized (one per loop: a
 // loop with all four is too large for GCC's if-conversion and stays scalar); the two atan2
-// stay libm calls (only chunks that need the tangential components come here).
+// stay libm calls (velocity_tile_subsonic, and the normalwash chunks that need the
+// tangential components).
 void pass_transcendental_nw(std::size_t n, Scratch& s) {
 #pragma omp simd
   for (std::size_t k = 0; k < n; ++k) s.arg_le[k] = simd::log1p(s.arg_le[k]);
@@ -566,6 +518,38 @@ FullFn pick_full() {
   return full_base;
 }
 
+// velocity_tile_subsonic's passes, per instruction set the same way (flattened, no FMA
+// contraction: the algebra rounds as before; the logarithms are simd::log1p / log_plus,
+// within 1 ulp of libm's).
+#define FLEXSTAB_VELOCITY_ARGS                                                                 \
+  const PanelFrame &f, const double *px, const double *py, const double *pz, std::size_t n,    \
+      double *u, double *v, double *w
+#define FLEXSTAB_VELOCITY_BODY                                                                 \
+  {                                                                                            \
+    Scratch s;                                                                                 \
+    pass_algebra(f, px, py, pz, n, s);                                                         \
+    pass_transcendental_nw(n, s);                                                              \
+    pass_combine(f, n, s, u, v, w);                                                            \
+  }
+void velocity_base(FLEXSTAB_VELOCITY_ARGS) FLEXSTAB_VELOCITY_BODY
+#ifdef FLEXSTAB_X86_DISPATCH
+__attribute__((target("avx2,fma"), flatten, optimize("fp-contract=off"))) void velocity_avx2(FLEXSTAB_VELOCITY_ARGS)
+    FLEXSTAB_VELOCITY_BODY
+__attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma"), flatten, optimize("fp-contract=off"))) void velocity_avx512(
+    FLEXSTAB_VELOCITY_ARGS) FLEXSTAB_VELOCITY_BODY
+#endif
+
+using VelocityFn = void (*)(FLEXSTAB_VELOCITY_ARGS);
+VelocityFn pick_velocity() {
+#ifdef FLEXSTAB_X86_DISPATCH
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+    return velocity_avx512;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return velocity_avx2;
+#endif
+  return velocity_base;
+}
+
 }  // namespace
 
 void normalwash_tile_subsonic(const Panels& panels, const Points& points, const Normals& normals,
@@ -604,6 +588,40 @@ void normalwash_tile_subsonic(const Panels& panels, const Points& points, const 
     }
     const int flags = (f.tL != 0.0 ? 1 : 0) | (f.tL != f.tT ? 2 : 0) | (f.secL == f.secT ? 4 : 0);
     normal_only(f, flags, points.x + i, points.y + i, points.z + i, ny, nz, n, out);
+  }
+}
+
+void velocity_tile_subsonic(const Panels& panels, const Points& points, double mach, Block block,
+                            VelocityTile out) {
+  if (!(mach >= 0.0 && mach < 1.0))
+    throw std::domain_error("velocity_tile_subsonic: Mach number " + std::to_string(mach) +
+                            " is not in [0, 1)");
+  if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
+  const double beta = std::sqrt((1.0 - mach) * (1.0 + mach));
+  const double inv_beta = 1.0 / beta;
+  const std::size_t npts = block.i1 - block.i0;
+  const std::size_t npan = block.j1 - block.j0;
+  const std::size_t nchunks = (npts + kChunk - 1) / kChunk;
+  const long long nwork = static_cast<long long>(npan * nchunks);
+  static const VelocityFn velocity = pick_velocity();
+
+  // One work item = (panel, chunk of points): parallel for tall, wide and square tiles alike.
+  // Tiny tiles (tests, single columns) stay serial: waking a team costs more than the work.
+#pragma omp parallel for schedule(static) if (npts * npan >= 4096)
+  for (long long item = 0; item < nwork; ++item) {
+    const std::size_t jj = static_cast<std::size_t>(item) / nchunks;
+    const std::size_t chunk = static_cast<std::size_t>(item) % nchunks;
+    const std::size_t j = block.j0 + jj;
+    const std::size_t k0 = chunk * kChunk;
+    const std::size_t n = std::min(kChunk, npts - k0);
+    const std::size_t col = jj * out.ld + k0;
+    const PanelFrame f = make_frame(panels, j, inv_beta, beta);
+    if (f.degenerate) {
+      for (std::size_t k = 0; k < n; ++k) out.u[col + k] = out.v[col + k] = out.w[col + k] = 0.0;
+      continue;
+    }
+    const std::size_t i = block.i0 + k0;
+    velocity(f, points.x + i, points.y + i, points.z + i, n, out.u + col, out.v + col, out.w + col);
   }
 }
 
