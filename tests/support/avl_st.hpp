@@ -6,9 +6,11 @@
 // flexstab's header (AVL's own "     # Surfaces" lines are indented) and are skipped. The
 // spiral-stability line "Clb Cnr / Clr Cnb  = v" is read as the key "Clb Cnr / Clr Cnb".
 #pragma once
+#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace flexstab::support {
@@ -41,5 +43,21 @@ inline AvlStFile read_avl_st(const std::string& text) {
   }
   return f;
 }
+
+#ifdef FLEXSTAB_SOURCE_DIR
+/// A file of the recorded AVL runs, tests/data/avl_reference/ (README there).
+inline std::string avl_reference(const std::string& name) {
+  return std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/avl_reference/" + name;
+}
+
+/// One recorded ST or SB file; a missing file is an error, never an empty table.
+inline AvlStFile read_avl_reference_st(const std::string& name) {
+  std::ifstream in(avl_reference(name));
+  if (!in) throw std::runtime_error("missing AVL reference file " + avl_reference(name));
+  std::stringstream text;
+  text << in.rdbuf();
+  return read_avl_st(text.str());
+}
+#endif
 
 }  // namespace flexstab::support

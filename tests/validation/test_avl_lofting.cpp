@@ -27,18 +27,9 @@ using namespace flexstab;
 
 namespace {
 
-std::string data(const std::string& name) { return std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/avl_reference/" + name; }
-
-support::AvlStFile read_st(const std::string& name) {
-  std::ifstream in(data(name));
-  std::stringstream s;
-  s << in.rdbuf();
-  return support::read_avl_st(s.str());
-}
-
 /// CL and Cm at zero attitude, extrapolated from refine 0.5 and 1.
 std::pair<double, double> zero_lift_and_moment(const std::string& deck) {
-  const auto g = config::read_avl(data(deck));
+  const auto g = config::read_avl(support::avl_reference(deck));
   double cl[2], cm[2];
   for (int level : {0, 1}) {
     geometry::PanelingOptions po;
@@ -58,7 +49,7 @@ std::pair<double, double> zero_lift_and_moment(const std::string& deck) {
 TEST(AvlLofting, TwistedTaperedWingZeroLiftAndMomentAgreeWithAvl) {
   std::map<std::string, std::pair<double, double>> ours;
   for (const std::string stem : {"twisted_taper", "twisted_taper_sections"}) {
-    const auto avl = read_st(stem + "_a0.st");
+    const auto avl = support::read_avl_reference_st(stem + "_a0.st");
     const double cl_avl = avl.totals.at("CLtot"), cm_avl = avl.totals.at("Cmtot");
     const auto [cl, cm] = ours[stem] = zero_lift_and_moment(stem + ".avl");
     EXPECT_NEAR(cl, cl_avl, 0.02 * cl_avl) << stem;

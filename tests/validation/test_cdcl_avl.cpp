@@ -51,16 +51,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 namespace {
 
-std::string data(const std::string& name) { return std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/avl_reference/" + name; }
-
-support::AvlStFile read_avl(const std::string& name) {
-  std::ifstream in(data(name));
-  EXPECT_TRUE(in.good()) << name;
-  std::stringstream s;
-  s << in.rdbuf();
-  return support::read_avl_st(s.str());
-}
-
 /// AVL's CD_alpha from its SB file at alpha (degrees), as in the header comment, with the
 /// missing cross terms of its viscous-force sensitivities put back.
 double avl_cd_alpha(const support::AvlStFile& sb, double alpha_deg) {
@@ -78,7 +68,7 @@ struct Ours {
 /// flexstab at the angles (degrees): CDv and CD_alpha with the deck's polars, and CD_alpha of
 /// the same paneling without them; Richardson-extrapolated from refine 1/4 and 1/2.
 std::vector<Ours> ours(const std::vector<double>& alphas) {
-  const auto g = config::read_avl(data("rect_a10_cdcl.avl"));
+  const auto g = config::read_avl(support::avl_reference("rect_a10_cdcl.avl"));
   auto g0 = g;
   for (auto& s : g0.surfaces)
     for (auto& sec : s.sections) sec.cdcl = config::ProfilePolar{};
@@ -111,7 +101,7 @@ TEST(CdclAgainstAvl, ProfileDragEqualsAvlsCDvis) {
   const std::vector<double> alphas = {2, 4, 6, 8};
   const auto f = ours(alphas);
   for (std::size_t k = 0; k < alphas.size(); ++k) {
-    const auto ft = read_avl("rect_a10_cdcl_a" + std::to_string(static_cast<int>(alphas[k])) + ".ft");
+    const auto ft = support::read_avl_reference_st("rect_a10_cdcl_a" + std::to_string(static_cast<int>(alphas[k])) + ".ft");
     const double avl = ft.totals.at("CDvis");
     EXPECT_NEAR(f[k].CDv, avl, 0.02 * avl) << "alpha " << alphas[k] << ": flexstab " << f[k].CDv << " AVL " << avl;
     // The part that depends on the strips' cl (CDmin = 0.008 on the whole wing is the
@@ -129,8 +119,8 @@ TEST(CdclAgainstAvl, CdAlphaAndItsProfileDragPartEqualAvls) {
   const auto f = ours(alphas);
   for (std::size_t k = 0; k < alphas.size(); ++k) {
     const std::string a = std::to_string(static_cast<int>(alphas[k]));
-    const double avl = avl_cd_alpha(read_avl("rect_a10_cdcl_a" + a + ".sb"), alphas[k]);
-    const double avl_inviscid = avl_cd_alpha(read_avl("rect_a10_cdcl_inviscid_a" + a + ".sb"), alphas[k]);
+    const double avl = avl_cd_alpha(support::read_avl_reference_st("rect_a10_cdcl_a" + a + ".sb"), alphas[k]);
+    const double avl_inviscid = avl_cd_alpha(support::read_avl_reference_st("rect_a10_cdcl_inviscid_a" + a + ".sb"), alphas[k]);
     EXPECT_NEAR(f[k].CD_alpha, avl, 0.02 * std::abs(avl))
         << "alpha " << a << ": CD_alpha flexstab " << f[k].CD_alpha << " AVL " << avl;
     const double part = f[k].CD_alpha - f[k].CD_alpha_inviscid, avl_part = avl - avl_inviscid;

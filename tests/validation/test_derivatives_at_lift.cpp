@@ -29,19 +29,10 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 namespace {
 
-std::string data(const std::string& name) { return std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/avl_reference/" + name; }
-
-support::AvlStFile read_st(const std::string& name) {
-  std::ifstream in(data(name));
-  std::stringstream s;
-  s << in.rdbuf();
-  return support::read_avl_st(s.str());
-}
-
 /// flexstab's stability derivatives of the deck at the angles, extrapolated from two
 /// pannelings (refine r and 2 r).
 std::vector<analysis::StabilityResult> extrapolated(const std::string& deck, const std::vector<double>& alphas, double r) {
-  const auto g = config::read_avl(data(deck));
+  const auto g = config::read_avl(support::avl_reference(deck));
   std::vector<std::vector<analysis::StabilityResult>> lv(2);
   for (int level : {0, 1}) {
     geometry::PanelingOptions po;
@@ -73,7 +64,7 @@ void compare(const std::string& deck, const std::string& stem, double refine,
       {"CYp", "CY", "p", true},      {"Clp", "Cl", "p", false},     {"Cnp", "Cn", "p", true},
       {"Clr", "Cl", "r", true},      {"Cnr", "Cn", "r", false},     {"CYr", "CY", "r", true}};
   for (std::size_t k = 0; k < alphas.size(); ++k) {
-    const auto avl = read_st(stem + "_a" + std::to_string(static_cast<int>(alphas[k])) + ".st");
+    const auto avl = support::read_avl_reference_st(stem + "_a" + std::to_string(static_cast<int>(alphas[k])) + ".st");
     const double cl_avl = avl.totals.at("CLtot"), cl = ours[k].coefficients.CL;
     for (const auto& [name, out, in, per_cl] : map) {
       const double rel = tolerance.count(name) ? tolerance.at(name) : 0.05;
