@@ -526,79 +526,78 @@ __attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma"), flatten, optimize("
 using VelocityFn = void (*)(FLEXSTAB_VELOCITY_ARGS);
 VelocityFn pick_velocity() { return FLEXSTAB_SIMD_PICK(velocity); }
 
+// Both tiles' one loop. A work item is (panel, chunk of points), so that tall, wide and
+// square tiles alike split over the threads; tiny tiles (tests, single columns) stay serial,
+// where waking a team costs more than the work. A degenerate panel (zero span or chords)
+// has no influence: zero_item(jj, k0, n) clears its columns; otherwise
+// item(frame, jj, i, k0, n) fills n points from global index i = block.i0 + k0.
+template <class ZeroItem, class Item>
+void for_each_panel_chunk(const char* who, const Panels& panels, double mach, Block block,
+                          ZeroItem&& zero_item, Item&& item) {
+  if (!(mach >= 0.0 && mach < 1.0))
+    throw std::domain_error(std::string(who) + ": Mach number " + std::to_string(mach) +
+                            " is not in [0, 1)");
+  if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
+  const double beta = std::sqrt((1.0 - mach) * (1.0 + mach));
+  const double inv_beta = 1.0 / beta;
+  const std::size_t npts = block.i1 - block.i0;
+  const std::size_t npan = block.j1 - block.j0;
+  const std::size_t nchunks = (npts + kChunk - 1) / kChunk;
+  const long long nwork = static_cast<long long>(npan * nchunks);
+
+#pragma omp parallel for schedule(static) if (npts * npan >= 4096)
+  for (long long w = 0; w < nwork; ++w) {
+    const std::size_t jj = static_cast<std::size_t>(w) / nchunks;
+    const std::size_t k0 = (static_cast<std::size_t>(w) % nchunks) * kChunk;
+    const std::size_t n = std::min(kChunk, npts - k0);
+    const PanelFrame f = make_frame(panels, block.j0 + jj, inv_beta, beta);
+    if (f.degenerate)
+      zero_item(jj, k0, n);
+    else
+      item(f, jj, block.i0 + k0, k0, n);
+  }
+}
+
 }  // namespace
 
 void normalwash_tile_subsonic(const Panels& panels, const Points& points, const Normals& normals,
                               double mach, Block block, double* tile, std::size_t ld) {
-  if (!(mach >= 0.0 && mach < 1.0))
-    throw std::domain_error("normalwash_tile_subsonic: Mach number " + std::to_string(mach) +
-                            " is not in [0, 1)");
-  if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
-  const double beta = std::sqrt((1.0 - mach) * (1.0 + mach));
-  const double inv_beta = 1.0 / beta;
-  const std::size_t npts = block.i1 - block.i0;
-  const std::size_t npan = block.j1 - block.j0;
-  const std::size_t nchunks = (npts + kChunk - 1) / kChunk;
-  const long long nwork = static_cast<long long>(npan * nchunks);
   static const NormalOnlyFn normal_only = pick_normal_only();
   static const FullFn full = pick_full();
-
-#pragma omp parallel for schedule(static) if (npts * npan >= 4096)
-  for (long long item = 0; item < nwork; ++item) {
-    const std::size_t jj = static_cast<std::size_t>(item) / nchunks;
-    const std::size_t chunk = static_cast<std::size_t>(item) % nchunks;
-    const std::size_t j = block.j0 + jj;
-    const std::size_t k0 = chunk * kChunk;
-    const std::size_t n = std::min(kChunk, npts - k0);
-    double* out = tile + jj * ld + k0;
-    const PanelFrame f = make_frame(panels, j, inv_beta, beta);
-    if (f.degenerate) {
-      for (std::size_t k = 0; k < n; ++k) out[k] = 0.0;
-      continue;
-    }
-    const std::size_t i = block.i0 + k0;
-    const double *nx = normals.x + i, *ny = normals.y + i, *nz = normals.z + i;
-    if (needs_tangential(f, nx, ny, nz, n)) {
-      full(f, points.x + i, points.y + i, points.z + i, nx, ny, nz, n, out);
-      continue;
-    }
-    const int flags = (f.tL != 0.0 ? 1 : 0) | (f.tL != f.tT ? 2 : 0) | (f.secL == f.secT ? 4 : 0);
-    normal_only(f, flags, points.x + i, points.y + i, points.z + i, ny, nz, n, out);
-  }
+  for_each_panel_chunk(
+      "normalwash_tile_subsonic", panels, mach, block,
+      [&](std::size_t jj, std::size_t k0, std::size_t n) {
+        std::fill_n(tile + jj * ld + k0, n, 0.0);
+      },
+      [&](const PanelFrame& f, std::size_t jj, std::size_t i, std::size_t k0, std::size_t n) {
+        double* out = tile + jj * ld + k0;
+        const double *nx = normals.x + i, *ny = normals.y + i, *nz = normals.z + i;
+        if (needs_tangential(f, nx, ny, nz, n)) {
+          full(f, points.x + i, points.y + i, points.z + i, nx, ny, nz, n, out);
+          return;
+        }
+        const int flags =
+            (f.tL != 0.0 ? 1 : 0) | (f.tL != f.tT ? 2 : 0) | (f.secL == f.secT ? 4 : 0);
+        normal_only(f, flags, points.x + i, points.y + i, points.z + i, ny, nz, n, out);
+      });
 }
 
 void velocity_tile_subsonic(const Panels& panels, const Points& points, double mach, Block block,
                             VelocityTile out) {
-  if (!(mach >= 0.0 && mach < 1.0))
-    throw std::domain_error("velocity_tile_subsonic: Mach number " + std::to_string(mach) +
-                            " is not in [0, 1)");
-  if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
-  const double beta = std::sqrt((1.0 - mach) * (1.0 + mach));
-  const double inv_beta = 1.0 / beta;
-  const std::size_t npts = block.i1 - block.i0;
-  const std::size_t npan = block.j1 - block.j0;
-  const std::size_t nchunks = (npts + kChunk - 1) / kChunk;
-  const long long nwork = static_cast<long long>(npan * nchunks);
   static const VelocityFn velocity = pick_velocity();
-
-  // One work item = (panel, chunk of points): parallel for tall, wide and square tiles alike.
-  // Tiny tiles (tests, single columns) stay serial: waking a team costs more than the work.
-#pragma omp parallel for schedule(static) if (npts * npan >= 4096)
-  for (long long item = 0; item < nwork; ++item) {
-    const std::size_t jj = static_cast<std::size_t>(item) / nchunks;
-    const std::size_t chunk = static_cast<std::size_t>(item) % nchunks;
-    const std::size_t j = block.j0 + jj;
-    const std::size_t k0 = chunk * kChunk;
-    const std::size_t n = std::min(kChunk, npts - k0);
-    const std::size_t col = jj * out.ld + k0;
-    const PanelFrame f = make_frame(panels, j, inv_beta, beta);
-    if (f.degenerate) {
-      for (std::size_t k = 0; k < n; ++k) out.u[col + k] = out.v[col + k] = out.w[col + k] = 0.0;
-      continue;
-    }
-    const std::size_t i = block.i0 + k0;
-    velocity(f, points.x + i, points.y + i, points.z + i, n, out.u + col, out.v + col, out.w + col);
-  }
+  for_each_panel_chunk(
+      "velocity_tile_subsonic", panels, mach, block,
+      [&](std::size_t jj, std::size_t k0, std::size_t n) {
+        const std::size_t col = jj * out.ld + k0;
+        std::fill_n(out.u + col, n, 0.0);
+        std::fill_n(out.v + col, n, 0.0);
+        std::fill_n(out.w + col, n, 0.0);
+      },
+      [&](const PanelFrame& f, std::size_t jj, std::size_t i, std::size_t k0, std::size_t n) {
+        const std::size_t col = jj * out.ld + k0;
+        velocity(f, points.x + i, points.y + i, points.z + i, n, out.u + col, out.v + col,
+                 out.w + col);
+      });
 }
 
 }  // namespace flexstab::kernels

@@ -85,22 +85,32 @@ inline double atan_ratio(double t) {
   return std::atan(r) / r;
 }
 
-// The three edge integrals I_u, I_v, I_w (see the header comment) of one chordwise edge.
+// One chordwise edge seen from one field point: the part of the edge inside the point's
+// forward Mach cone, [sl, sh], and the end-point quantities every edge integral needs.
 //  X0: x - x_edge at the field point's span station;  z: normal offset (0 = in plane);
 //  m: edge slope dx/ds, alpha = m^2 - B^2, p = sqrt|alpha| (per edge, hoisted);
 //  [s1, s2]: the edge's span, relative to the field point;
 //  rho2_min: floor of rho^2 (the side-edge singular line).
-inline EdgeIntegrals edge_integrals(double X0, double z, double m, double alpha, double p,
-                                    double B, double B2, double s1, double s2,
-                                    double rho2_min) {
+// `empty` when no part of the edge is in the cone (then nothing else is set).
+struct EdgeSpan {
+  bool empty;
+  bool lo_root, hi_root;  // the end is where the edge pierces the cone (f = 0)
+  double beta;            // -m X0: Q(s) = alpha s^2 + 2 beta s + gamma
+  double sl, sh, al, ah, z2, fl, fh, r2lf, r2hf, Pl, Ph;
+};
+
+inline EdgeSpan edge_span(double X0, double z, double m, double alpha, double p, double B,
+                          double B2, double s1, double s2, double rho2_min) {
+  EdgeSpan e;
+  e.empty = true;
   const double az = std::fabs(z);
-  const double beta = -m * X0;
+  e.beta = -m * X0;
   // Q(s) = a^2 - B^2 rho^2 = alpha s^2 + 2 beta s + gamma; disc = beta^2 - alpha gamma.
   const double gamma = (X0 - B * az) * (X0 + B * az);
   const double disc = B2 * (alpha < 0.0 ? (X0 - p * az) * (X0 + p * az) : X0 * X0 + alpha * z * z);
-  if (!(disc > 0.0)) return {0.0, 0.0, 0.0};
+  if (!(disc > 0.0)) return e;
   const double sd = std::sqrt(disc);
-  const double qq = -(beta + std::copysign(sd, beta));  // |qq| >= sd > 0
+  const double qq = -(e.beta + std::copysign(sd, e.beta));  // |qq| >= sd > 0
   const double r_near = gamma / qq;
   const double r_far = (std::fabs(qq) < kHuge * std::fabs(alpha))
                            ? qq / alpha
@@ -109,7 +119,7 @@ inline EdgeIntegrals edge_integrals(double X0, double z, double m, double alpha,
   // (P15)-(P17).
   double lo, hi;
   if (alpha < 0.0) {  // supersonic edge: between the roots, if that is the forward branch
-    if (!(X0 - m * r_near > 0.0)) return {0.0, 0.0, 0.0};
+    if (!(X0 - m * r_near > 0.0)) return e;
     lo = std::min(r_near, r_far);
     hi = std::max(r_near, r_far);
   } else if (m > 0.0) {  // subsonic or sonic edge: the half-line on the side where a > 0
@@ -119,44 +129,53 @@ inline EdgeIntegrals edge_integrals(double X0, double z, double m, double alpha,
     lo = std::max(r_near, r_far);
     hi = kHuge;
   }
-  const bool lo_root = lo > s1, hi_root = hi < s2;
-  const double sl = lo_root ? lo : s1, sh = hi_root ? hi : s2;
-  if (!(sh > sl)) return {0.0, 0.0, 0.0};
+  e.lo_root = lo > s1;
+  e.hi_root = hi < s2;
+  e.sl = e.lo_root ? lo : s1;
+  e.sh = e.hi_root ? hi : s2;
+  if (!(e.sh > e.sl)) return e;
+  e.empty = false;
 
   // End-point quantities (lo end "l", hi end "h"); f = 0 exactly at a root.
-  const double al = X0 - m * sl, ah = X0 - m * sh;
-  const double z2 = z * z;
-  const double r2l = sl * sl + z2, r2h = sh * sh + z2;
+  e.al = X0 - m * e.sl;
+  e.ah = X0 - m * e.sh;
+  e.z2 = z * z;
+  const double r2l = e.sl * e.sl + e.z2, r2h = e.sh * e.sh + e.z2;
   const double rl = std::sqrt(r2l), rh = std::sqrt(r2h);
-  const double fl = lo_root ? 0.0 : std::sqrt(std::max((al - B * rl) * (al + B * rl), 0.0));
-  const double fh = hi_root ? 0.0 : std::sqrt(std::max((ah - B * rh) * (ah + B * rh), 0.0));
-  const double r2lf = std::max(r2l, rho2_min), r2hf = std::max(r2h, rho2_min);
-  const double Pl = fl / r2lf, Ph = fh / r2hf;
+  e.fl = e.lo_root ? 0.0 : std::sqrt(std::max((e.al - B * rl) * (e.al + B * rl), 0.0));
+  e.fh = e.hi_root ? 0.0 : std::sqrt(std::max((e.ah - B * rh) * (e.ah + B * rh), 0.0));
+  e.r2lf = std::max(r2l, rho2_min);
+  e.r2hf = std::max(r2h, rho2_min);
+  e.Pl = e.fl / e.r2lf;
+  e.Ph = e.fh / e.r2hf;
+  return e;
+}
 
-  // Theta_h - Theta_l, Theta = arg(X0 s + m z^2 + i |z| f) in [0, pi], as one atan2 of the
-  // two end vectors. Both lie in the closed upper half plane, so the sign of the cross
-  // product is exact whenever the angle is obtuse; +-pi exactly when both are real.
-  double dth = 0.0;
-  if (az > 0.0) {
-    const double xl = X0 * sl + m * z2, yl = az * fl, xh = X0 * sh + m * z2, yh = az * fh;
-    const double cr = xl * yh - yl * xh, dt = xl * xh + yl * yh;
-    const double ang = std::atan2(std::fabs(cr), dt);
-    const double sg = (cr > 0.0) ? 1.0 : ((cr < 0.0) ? -1.0 : ((dt < 0.0 && xl < 0.0) ? -1.0 : 1.0));
-    dth = sg * ang;
-  }
+// Theta_h - Theta_l, Theta = arg(X0 s + m z^2 + i |z| f) in [0, pi], as one atan2 of the
+// two end vectors (P12u), for |z| > 0. Both lie in the closed upper half plane, so the sign
+// of the cross product is exact whenever the angle is obtuse; +-pi exactly when both are real.
+inline double theta_difference(const EdgeSpan& e, double X0, double m, double az) {
+  const double xl = X0 * e.sl + m * e.z2, yl = az * e.fl, xh = X0 * e.sh + m * e.z2, yh = az * e.fh;
+  const double cr = xl * yh - yl * xh, dt = xl * xh + yl * yh;
+  const double ang = std::atan2(std::fabs(cr), dt);
+  const double sg = (cr > 0.0) ? 1.0 : ((cr < 0.0) ? -1.0 : ((dt < 0.0 && xl < 0.0) ? -1.0 : 1.0));
+  return sg * ang;
+}
 
-  // m [ln((a + f)/rho)], one log of the ratio; (a + f)/rho = B exactly at a root.
+// I_w of (P12w): -[s f / rho^2] + m [ln((a + f)/rho)] + alpha J0, the log as one log of the
+// ratio ((a + f)/rho = B exactly at a root), J0 = int_{sl}^{sh} ds / sqrt(Q(s)) from
+// c = alpha s + beta = Q'/2 at the ends (P18).
+inline double normal_integral(const EdgeSpan& e, double m, double alpha, double p, double B,
+                              double B2) {
   double dL = 0.0;
   if (m != 0.0) {
-    const double gl = lo_root ? B : (al + fl) / std::sqrt(r2lf);
-    const double gh = hi_root ? B : (ah + fh) / std::sqrt(r2hf);
+    const double gl = e.lo_root ? B : (e.al + e.fl) / std::sqrt(e.r2lf);
+    const double gh = e.hi_root ? B : (e.ah + e.fh) / std::sqrt(e.r2hf);
     dL = std::log(gh / gl);
   }
-
-  // J0 = int_{sl}^{sh} ds / sqrt(Q(s)), with c = alpha s + beta = Q'/2 at the ends (P18).
-  const double cl = alpha * sl + beta, ch = alpha * sh + beta;
-  const double Y = std::fabs(cl * fh - ch * fl);
-  const double X = cl * ch - alpha * fl * fh;  // X^2 - alpha Y^2 = disc^2
+  const double cl = alpha * e.sl + e.beta, ch = alpha * e.sh + e.beta;
+  const double Y = std::fabs(cl * e.fh - ch * e.fl);
+  const double X = cl * ch - alpha * e.fl * e.fh;  // X^2 - alpha Y^2 = disc^2
   double J0;
   if (alpha < 0.0) {
     // (1/p)[asin] difference: p J0 = atan2(p Y, X) in [0, pi]; -> Y/X as p -> 0.
@@ -164,18 +183,31 @@ inline EdgeIntegrals edge_integrals(double X0, double z, double m, double alpha,
   } else if (alpha > kSonicBand * B2) {
     // (1/p) ln|c + p f| difference; c keeps its sign on the interval, no cancellation.
     const double sg = (cl + ch) >= 0.0 ? 1.0 : -1.0;
-    J0 = sg * std::log((std::fabs(ch) + p * fh) / (std::fabs(cl) + p * fl)) / p;
+    J0 = sg * std::log((std::fabs(ch) + p * e.fh) / (std::fabs(cl) + p * e.fl)) / p;
   } else {
     // Near-sonic subsonic edge: atanh(p Y / X)/p, X > 0; -> Y/X as alpha -> 0.
     const double t = Y / X;
     J0 = t * atan_ratio(alpha * t * t);
   }
+  return -(e.sh * e.Ph - e.sl * e.Pl) + m * dL + alpha * J0;
+}
 
+// The three edge integrals I_u, I_v, I_w (see the header comment) of one chordwise edge.
+// Out of line, as it was before the pieces above were shared: the tile loops compile to the
+// code they were measured with (inlined, the loop bodies grow 2.5-fold).
+__attribute__((noinline)) EdgeIntegrals edge_integrals(double X0, double z, double m,
+                                                       double alpha, double p, double B,
+                                                       double B2, double s1, double s2,
+                                                       double rho2_min) {
+  const EdgeSpan e = edge_span(X0, z, m, alpha, p, B, B2, s1, s2, rho2_min);
+  if (e.empty) return {0.0, 0.0, 0.0};
+  const double az = std::fabs(z);
+  const double dth = az > 0.0 ? theta_difference(e, X0, m, az) : 0.0;
   const double sgz = (z > 0.0) ? 1.0 : ((z < 0.0) ? -1.0 : 0.0);
   EdgeIntegrals r;
   r.u = -sgz * dth;
-  r.v = -z * (Ph - Pl) - m * r.u;
-  r.w = -(sh * Ph - sl * Pl) + m * dL + alpha * J0;
+  r.v = -z * (e.Ph - e.Pl) - m * r.u;
+  r.w = normal_integral(e, m, alpha, p, B, B2);
   return r;
 }
 
@@ -268,79 +300,22 @@ void velocity_tile_supersonic(const Panels& panels, const Points& points, double
 // ---------------------------------------------------------------------------------------
 namespace {
 
-inline double edge_normalwash(double X0, double z, double m, double alpha, double p, double B,
-                              double B2, double s1, double s2, double rho2_min, double cu,
-                              double ce, double cn) {
-  const double az = std::fabs(z);
-  const double beta = -m * X0;
-  const double gamma = (X0 - B * az) * (X0 + B * az);
-  const double disc = B2 * (alpha < 0.0 ? (X0 - p * az) * (X0 + p * az) : X0 * X0 + alpha * z * z);
-  if (!(disc > 0.0)) return 0.0;
-  const double sd = std::sqrt(disc);
-  const double qq = -(beta + std::copysign(sd, beta));
-  const double r_near = gamma / qq;
-  const double r_far = (std::fabs(qq) < kHuge * std::fabs(alpha))
-                           ? qq / alpha
-                           : std::copysign(kHuge, alpha < 0.0 ? -qq : qq);
-  double lo, hi;
-  if (alpha < 0.0) {
-    if (!(X0 - m * r_near > 0.0)) return 0.0;
-    lo = std::min(r_near, r_far);
-    hi = std::max(r_near, r_far);
-  } else if (m > 0.0) {
-    lo = -kHuge;
-    hi = std::min(r_near, r_far);
-  } else {
-    lo = std::max(r_near, r_far);
-    hi = kHuge;
-  }
-  const bool lo_root = lo > s1, hi_root = hi < s2;
-  const double sl = lo_root ? lo : s1, sh = hi_root ? hi : s2;
-  if (!(sh > sl)) return 0.0;
-
-  const double al = X0 - m * sl, ah = X0 - m * sh;
-  const double z2 = z * z;
-  const double r2l = sl * sl + z2, r2h = sh * sh + z2;
-  const double rl = std::sqrt(r2l), rh = std::sqrt(r2h);
-  const double fl = lo_root ? 0.0 : std::sqrt(std::max((al - B * rl) * (al + B * rl), 0.0));
-  const double fh = hi_root ? 0.0 : std::sqrt(std::max((ah - B * rh) * (ah + B * rh), 0.0));
-  const double r2lf = std::max(r2l, rho2_min), r2hf = std::max(r2h, rho2_min);
-  const double Pl = fl / r2lf, Ph = fh / r2hf;
-
+__attribute__((noinline)) double edge_normalwash(double X0, double z, double m, double alpha,
+                                                 double p, double B, double B2, double s1,
+                                                 double s2, double rho2_min, double cu, double ce,
+                                                 double cn) {
+  const EdgeSpan e = edge_span(X0, z, m, alpha, p, B, B2, s1, s2, rho2_min);
+  if (e.empty) return 0.0;
   // I_u (needed by cu and, through I_v = ... - m I_u, by ce).
+  const double az = std::fabs(z);
   double iu = 0.0;
   if (az > 0.0 && (cu != 0.0 || ce != 0.0)) {
-    const double xl = X0 * sl + m * z2, yl = az * fl, xh = X0 * sh + m * z2, yh = az * fh;
-    const double cr = xl * yh - yl * xh, dt = xl * xh + yl * yh;
-    const double ang = std::atan2(std::fabs(cr), dt);
-    const double sg = (cr > 0.0) ? 1.0 : ((cr < 0.0) ? -1.0 : ((dt < 0.0 && xl < 0.0) ? -1.0 : 1.0));
     const double sgz = (z > 0.0) ? 1.0 : -1.0;
-    iu = -sgz * sg * ang;
+    iu = -sgz * theta_difference(e, X0, m, az);
   }
   double res = cu * iu;
-  if (ce != 0.0) res += ce * (-z * (Ph - Pl) - m * iu);
-  if (cn != 0.0) {
-    double dL = 0.0;
-    if (m != 0.0) {
-      const double gl = lo_root ? B : (al + fl) / std::sqrt(r2lf);
-      const double gh = hi_root ? B : (ah + fh) / std::sqrt(r2hf);
-      dL = std::log(gh / gl);
-    }
-    const double cl = alpha * sl + beta, ch = alpha * sh + beta;
-    const double Y = std::fabs(cl * fh - ch * fl);
-    const double X = cl * ch - alpha * fl * fh;
-    double J0;
-    if (alpha < 0.0) {
-      J0 = (p > 0.0) ? std::atan2(p * Y, X) / p : Y / X;
-    } else if (alpha > kSonicBand * B2) {
-      const double sg = (cl + ch) >= 0.0 ? 1.0 : -1.0;
-      J0 = sg * std::log((std::fabs(ch) + p * fh) / (std::fabs(cl) + p * fl)) / p;
-    } else {
-      const double t = Y / X;
-      J0 = t * atan_ratio(alpha * t * t);
-    }
-    res += cn * (-(sh * Ph - sl * Pl) + m * dL + alpha * J0);
-  }
+  if (ce != 0.0) res += ce * (-z * (e.Ph - e.Pl) - m * iu);
+  if (cn != 0.0) res += cn * normal_integral(e, m, alpha, p, B, B2);
   return res;
 }
 
