@@ -1,9 +1,9 @@
 #include "flexstab/config/avl_reader.hpp"
+#include "flexstab/config/list_directed.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,35 +62,6 @@ std::vector<Line> significant_lines(std::istream& in) {
     if (!t.empty()) out.push_back({no, std::move(t)});
   }
   return out;
-}
-
-/// Splits on white space and commas (Fortran list-directed input allows both).
-std::vector<std::string> tokens(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char ch : s) {
-    if (std::isspace(static_cast<unsigned char>(ch)) || ch == ',') {
-      if (!cur.empty()) out.push_back(cur), cur.clear();
-    } else {
-      cur += ch;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
-/// Locale-independent number; accepts a leading '+' and Fortran 'D' exponents;
-/// rejects inf/nan and trailing garbage.
-bool parse_number(std::string tok, double& v) {
-  if (tok.empty()) return false;
-  for (char& ch : tok)
-    if (ch == 'd' || ch == 'D') ch = 'e';
-  const char* b = tok.data();
-  const char* e = tok.data() + tok.size();
-  if (*b == '+') ++b;
-  if (b == e) return false;
-  const auto r = std::from_chars(b, e, v);
-  return r.ec == std::errc() && r.ptr == e && std::isfinite(v);
 }
 
 std::string upper(std::string s) {
@@ -194,7 +165,7 @@ class Parser {
   std::vector<double> numbers(const Line& line, const std::string& what,
                               const std::vector<std::string>& names, std::size_t nmin,
                               std::size_t skip_tokens = 0) {
-    auto tok = tokens(line.text);
+    auto tok = split_fields(line.text);
     tok.erase(tok.begin(), tok.begin() + static_cast<long>(std::min(skip_tokens, tok.size())));
     std::string all;
     for (const auto& n : names) all += (all.empty() ? "" : " ") + n;
@@ -226,13 +197,13 @@ class Parser {
   }
 
   static std::string kw4(const Line& l) {
-    const auto t = tokens(l.text);
+    const auto t = split_fields(l.text);
     std::string k = upper(t.empty() ? std::string() : t[0]);
     return k.substr(0, 4);
   }
 
   static std::string first_token(const Line& l) {
-    const auto t = tokens(l.text);
+    const auto t = split_fields(l.text);
     return t.empty() ? std::string() : t[0];
   }
 
@@ -387,7 +358,7 @@ class Parser {
   void design(const Line& kl) {
     AvlSection& s = need_section(kl, "DESIGN");
     const Line& d = data_line(kl.no, "DESIGN DName", "the line 'DName Wdes'");
-    const auto t = tokens(d.text);
+    const auto t = split_fields(d.text);
     if (t.empty()) fail(d.no, "DESIGN DName", "a design variable name", quote(d.text));
     double x = 0;
     if (parse_number(t[0], x)) fail(d.no, "DESIGN DName", "a design variable name first", quote(t[0]));
@@ -491,11 +462,11 @@ class Parser {
   void naca(const Line& kl) {
     AvlSection& s = need_section(kl, "NACA");
     double x1 = 0, x2 = 1;
-    auto kt = tokens(kl.text);
+    auto kt = split_fields(kl.text);
     kt.erase(kt.begin());
     chord_range(kt, kl, "NACA", x1, x2);
     const Line& d = data_line(kl.no, "NACA designation", "the line with the 4 NACA digits");
-    auto dt = tokens(d.text);
+    auto dt = split_fields(d.text);
     if (dt.empty()) fail(d.no, "NACA designation", "4 digits (e.g. 2412)", quote(d.text));
     const std::string digits = dt[0];
     const bool ok = !digits.empty() && digits.size() <= 4 &&
@@ -514,14 +485,14 @@ class Parser {
   void airfoil(const Line& kl) {
     AvlSection& s = need_section(kl, "AIRFOIL");
     double x1 = 0, x2 = 1;
-    auto kt = tokens(kl.text);
+    auto kt = split_fields(kl.text);
     kt.erase(kt.begin());
     chord_range(kt, kl, "AIRFOIL", x1, x2);
     AirfoilCoordinates c;
     // Coordinate lines run until a line that does not start with a number.
     while (pos_ < lines_.size() && starts_with_number(lines_[pos_])) {
       const Line& p = lines_[pos_++];
-      const auto t = tokens(p.text);
+      const auto t = split_fields(p.text);
       double x = 0, y = 0;
       if (t.size() != 2 || !parse_number(t[0], x) || !parse_number(t[1], y))
         fail(p.no, "AIRFOIL x/c y/c", "two numbers 'x/c y/c'", quote(p.text));
@@ -537,7 +508,7 @@ class Parser {
   void afile(const Line& kl) {
     AvlSection& s = need_section(kl, "AFILE");
     double x1 = 0, x2 = 1;
-    auto kt = tokens(kl.text);
+    auto kt = split_fields(kl.text);
     kt.erase(kt.begin());
     chord_range(kt, kl, "AFILE", x1, x2);
     const Line& d = data_line(kl.no, "AFILE filename", "the airfoil file name line");
@@ -554,7 +525,7 @@ class Parser {
       name = d.text.substr(0, sp);
       rest = sp == std::string::npos ? std::string() : d.text.substr(sp);
     }
-    chord_range(tokens(rest), d, "AFILE", x1, x2);
+    chord_range(split_fields(rest), d, "AFILE", x1, x2);
     fs::path p(name);
     if (p.is_relative()) p = base_ / p;
     const std::string path = p.lexically_normal().string();
@@ -577,7 +548,7 @@ class Parser {
                               "the line 'name gain Xhinge XYZhvec SgnDup'");
     AvlControl c;
     c.line = kl.no;
-    const auto ct = tokens(d.text);
+    const auto ct = split_fields(d.text);
     if (ct.empty()) fail(d.no, "CONTROL name", "a control variable name", quote(d.text));
     c.name = ct[0];
     double x = 0;

@@ -1,7 +1,7 @@
 #include "flexstab/config/camber.hpp"
+#include "flexstab/config/list_directed.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -114,36 +114,6 @@ double naca_slope(double m, double p, double x) {
   if (m == 0.0) return 0.0;
   if (x < p) return 2.0 * m / (p * p) * (p - x);
   return 2.0 * m / ((1.0 - p) * (1.0 - p)) * (p - x);
-}
-
-// ---------------------------------------------------------------------------------
-// Number parsing for airfoil files (locale-independent; Fortran 'D' exponents allowed).
-
-bool parse_number(std::string tok, double& v) {
-  if (tok.empty()) return false;
-  for (char& ch : tok)
-    if (ch == 'd' || ch == 'D') ch = 'e';
-  const char* b = tok.data();
-  const char* e = tok.data() + tok.size();
-  if (*b == '+') ++b;
-  if (b == e) return false;
-  const auto r = std::from_chars(b, e, v);
-  return r.ec == std::errc() && r.ptr == e && std::isfinite(v);
-}
-
-std::vector<std::string> split_tokens(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char ch : line) {
-    if (ch == ' ' || ch == '\t' || ch == ',' || ch == '\r' || ch == '\n' || ch == '\f' ||
-        ch == '\v') {
-      if (!cur.empty()) out.push_back(cur), cur.clear();
-    } else {
-      cur += ch;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
 }
 
 using Point = std::array<double, 2>;
@@ -349,7 +319,7 @@ AirfoilCoordinates read_airfoil_coordinates(std::istream& in, const std::string&
         static_cast<unsigned char>(line[1]) == 0xBB && static_cast<unsigned char>(line[2]) == 0xBF)
       line.erase(0, 3);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto toks = split_tokens(line);
+    const auto toks = split_fields(line);
     if (toks.empty()) continue;
     if (toks[0][0] == '#' || toks[0][0] == '!') continue;
     double x = 0, y = 0;

@@ -1,7 +1,6 @@
 #include "flexstab/config/case_input.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <filesystem>
 #include <fmt/format.h>
 #include <set>
@@ -12,6 +11,7 @@
 #include "flexstab/core/atmosphere.hpp"
 #include "flexstab/structure/external_model.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::config {
 
@@ -409,7 +409,7 @@ CaseInput read_case(const std::string& path) {
     // Trim option 2's table: alpha in degrees, increasing; any of CL, CD, Cm beside it.
     const Node t = top["nonlinear"];
     t.only({"alpha", "CL", "CD", "Cm"});
-    for (double a : number_list(t["alpha"])) c.nonlinear.alpha.push_back(a * std::numbers::pi / 180.0);
+    for (double a : number_list(t["alpha"])) c.nonlinear.alpha.push_back(a * core::kRadPerDeg);
     if (c.nonlinear.alpha.size() < 2) t["alpha"].fail("at least two angles of attack", t["alpha"].found());
     for (std::size_t i = 1; i < c.nonlinear.alpha.size(); ++i)
       if (!(c.nonlinear.alpha[i] > c.nonlinear.alpha[i - 1])) t["alpha"].at(i).fail("increasing angles", t["alpha"].at(i).found());

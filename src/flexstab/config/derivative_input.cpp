@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <numbers>
 #include <set>
 
 #include "flexstab/core/atmosphere.hpp"
@@ -125,7 +124,7 @@ DerivativeSetInput read_derivative_set(const std::string& path) {
     const Node gm = fl["flight_path_deg"];
     const double deg = gm.number();
     if (!(std::abs(deg) < 90)) gm.fail("a flight-path angle between -90 and 90 deg", gm.found());
-    in.flight.gamma = deg * std::numbers::pi / 180.0;
+    in.flight.gamma = deg * core::kRadPerDeg;
   }
 
   // Mass and inertias.
@@ -146,7 +145,7 @@ DerivativeSetInput read_derivative_set(const std::string& path) {
   if (axes == "body") {
     if (!ms.has("alpha_body_deg"))
       ms["alpha_body_deg"].fail("the angle of the body x axis above the velocity, deg (with axes: body)", "nothing");
-    in.mass = analysis::to_stability_axes(in.mass, ms["alpha_body_deg"].number() * std::numbers::pi / 180.0);
+    in.mass = analysis::to_stability_axes(in.mass, ms["alpha_body_deg"].number() * core::kRadPerDeg);
   } else if (ms.has("alpha_body_deg")) {
     ms["alpha_body_deg"].fail("no alpha_body_deg with stability-axis inertias", ms["alpha_body_deg"].found());
   }
@@ -156,7 +155,7 @@ DerivativeSetInput read_derivative_set(const std::string& path) {
   const Node dv = top["derivatives"];
   dv.mapping();
   std::set<std::string> given;
-  const double per_rad = out.angles_in_degrees ? 180.0 / std::numbers::pi : 1.0;
+  const double per_rad = out.angles_in_degrees ? core::kDegPerRad : 1.0;
   auto angle_derivative = [](const std::string& n) {
     return n.ends_with("_alpha") || n.ends_with("_beta");
   };

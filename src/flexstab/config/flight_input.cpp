@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::config {
 
@@ -44,7 +44,7 @@ std::vector<double> parse_control_settings(const std::vector<std::string>& setti
       throw InputError(where, 0, "control", "one of the geometry's controls (" +
                        (known.empty() ? std::string("none defined") : known) + ")", "'" + name + "'");
     }
-    delta[k] = value * std::numbers::pi / 180.0;
+    delta[k] = value * core::kRadPerDeg;
   }
   return delta;
 }
