@@ -9,7 +9,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <numbers>
 
 #include "drivers/commands.hpp"
 #include "flexstab/pipeline/case_error_estimate.hpp"

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <map>
 #include <set>
-#include <numbers>
 #include <optional>
 
 #include "drivers/commands.hpp"
@@ -20,6 +19,7 @@
 #include "flexstab/io/sweep_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 #include "flexstab/parallel/task_farm.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::drivers {
 
@@ -71,7 +71,7 @@ std::vector<nlohmann::json> solve_mach(const config::CaseInput& c, const std::ve
     } release{analysis, mach};
     const auto& aero = *analysis.mach_stage(mach).rigid;
     const auto& ps = aero.panels();
-    const double deg = std::numbers::pi / 180.0;
+    const double deg = core::kRadPerDeg;
     for (const auto* ci : pending) {
       auto r = record_inputs(*ci);
       try {

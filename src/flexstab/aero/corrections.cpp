@@ -1,9 +1,9 @@
 #include "flexstab/aero/corrections.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 #include "kernels/panel_influence.hpp"
 
 namespace flexstab::aero {
@@ -20,7 +20,7 @@ std::vector<int> surface_panels(const geometry::PanelSet& ps, const std::string&
 
 void apply_incidence(geometry::PanelSet& ps, const AeroCorrections& c) {
   for (const auto& [name, deg] : c.incidence_deg) {
-    const double th = deg * std::numbers::pi / 180.0;
+    const double th = deg * core::kRadPerDeg;
     for (int i : surface_panels(ps, name)) {
       // Nose up about the strip's span axis, as the section incidence (geometry/panel_set.cpp).
       const Eigen::Vector3d axis = ps.strips[ps.strip[i]].span_axis;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::analysis {
 
@@ -60,7 +61,7 @@ void add_modal_coupling(ModeCharacteristics& mode, const std::vector<std::comple
       continue;
     }
     const std::complex<double> r = v[i] / v[ref];
-    double ph = std::arg(r) * 180.0 / std::numbers::pi;
+    double ph = std::arg(r) * core::kDegPerRad;
     if (ph <= -180.0) ph += 360.0;
     if (std::abs(ph) < 1e-9 || std::abs(r) == 0.0) ph = 0.0;  // no "-0.0" in a report
     mode.coupling.push_back({states[i], std::abs(r), ph});

@@ -3,18 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::analysis {
 
+using core::kDegPerRad;
+
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 /// Linear theory has no business beyond this angle of attack; a trim there is refused.
-constexpr double kAlphaLimit = 25.0 / kDeg;
-constexpr double kControlLimit = 45.0 / kDeg;
+constexpr double kAlphaLimit = 25.0 * core::kRadPerDeg;
+constexpr double kControlLimit = 45.0 * core::kRadPerDeg;
 
 void check_target(const TrimTarget& t) {
   if (!(t.weight > 0)) throw AnalysisError(fmt::format("trim: weight {} N, expected > 0", t.weight));
@@ -98,11 +99,11 @@ int symmetric_solve(const CoefficientModel& m, const TrimTarget& t, FlightCondit
     if (std::abs(fc.alpha) > kAlphaLimit)
       throw AnalysisError(fmt::format(
           "untrimmable: the lift equation needs alpha beyond {:.0f} deg (CL required {:.4g}, CL_alpha {:.4g}); "
-          "linear theory does not apply there", kAlphaLimit * kDeg, clreq, a11));
+          "linear theory does not apply there", kAlphaLimit * kDegPerRad, clreq, a11));
     if (pitch && std::abs(fc.delta[k]) > kControlLimit)
       throw AnalysisError(fmt::format(
           "untrimmable: the pitching-moment equation needs '{}' beyond {:.0f} deg (Cm {:.4g}, Cm_{} {:.4g})",
-          control, kControlLimit * kDeg, f2, control, s.derivatives.get("Cm", control)));
+          control, kControlLimit * kDegPerRad, f2, control, s.derivatives.get("Cm", control)));
     if (std::abs(da) < 1e-13 && std::abs(dd) < 1e-13) return it;
   }
   throw AnalysisError("trim: Newton iteration did not converge in 30 steps");
@@ -133,11 +134,11 @@ int lateral_solve(const CoefficientModel& m, const TrimTarget& t, FlightConditio
     fc.beta += dx(0), fc.delta[ka] += dx(1), fc.delta[kr] += dx(2);
     if (std::abs(fc.beta) > kAlphaLimit)
       throw AnalysisError(fmt::format("untrimmable: the side-force equation needs sideslip beyond {:.0f} deg",
-                                      kAlphaLimit * kDeg));
+                                      kAlphaLimit * kDegPerRad));
     for (std::size_t k : {ka, kr})
       if (std::abs(fc.delta[k]) > kControlLimit)
         throw AnalysisError(fmt::format("untrimmable: the {} equation needs '{}' beyond {:.0f} deg",
-                                        k == ka ? "rolling-moment" : "yawing-moment", names[k], kControlLimit * kDeg));
+                                        k == ka ? "rolling-moment" : "yawing-moment", names[k], kControlLimit * kDegPerRad));
     if (dx.cwiseAbs().maxCoeff() < 1e-13) return it;
   }
   throw AnalysisError("trim: lateral Newton iteration did not converge in 30 steps");
@@ -193,7 +194,7 @@ CoefficientModel with_table(const CoefficientModel& model, const CoefficientMode
   const std::size_t n = t.alpha.size();
   if (alpha < t.alpha.front() - 1e-12 || alpha > t.alpha.back() + 1e-12)
     throw AnalysisError(fmt::format("trim option 2: alpha {:.4f} deg is outside the nonlinear table ({:.4f} .. {:.4f} deg)",
-                                    alpha * kDeg, t.alpha.front() * kDeg, t.alpha.back() * kDeg));
+                                    alpha * kDegPerRad, t.alpha.front() * kDegPerRad, t.alpha.back() * kDegPerRad));
   std::size_t k = 0;
   while (k + 2 < n && alpha > t.alpha[k + 1]) ++k;
   const double h = t.alpha[k + 1] - t.alpha[k], w = (alpha - t.alpha[k]) / h;
@@ -229,7 +230,7 @@ TableTrim trim_with_table(const CoefficientModel& model, const CoefficientModel&
     if (next < t.alpha.front() || next > t.alpha.back())
       throw AnalysisError(fmt::format(
           "untrimmable with the nonlinear table: the lift equation needs alpha {:.3f} deg, outside the table "
-          "({:.3f} .. {:.3f} deg)", next * kDeg, t.alpha.front() * kDeg, t.alpha.back() * kDeg));
+          "({:.3f} .. {:.3f} deg)", next * kDegPerRad, t.alpha.front() * kDegPerRad, t.alpha.back() * kDegPerRad));
     fc = r.condition;
     if (std::abs(next - alpha) < 1e-12) return {std::move(r), with_table(model, rigid, t, next), pass};
     alpha = next;

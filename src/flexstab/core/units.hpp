@@ -4,9 +4,14 @@
 // 1 lbf = 4.4482216152605 N and 1 slug = 1 lbf s^2/ft = 14.593902937206 kg
 // (NIST SP 811, 2008, appendix B).
 #pragma once
+#include <numbers>
 #include <string>
 
 namespace flexstab::core {
+
+// Angles are radians inside; degrees only on reading and printing.
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 struct UnitSystem {
   std::string name = "SI";

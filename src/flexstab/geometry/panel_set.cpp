@@ -5,19 +5,20 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
-#include <numbers>
 
 #include "flexstab/config/avl_model.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 #include "flexstab/geometry/spacing.hpp"
 #include "flexstab/geometry/strip_matching.hpp"
 
 namespace flexstab::geometry {
 
+using core::kRadPerDeg;
+
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Vec vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
@@ -153,7 +154,7 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, in
       const auto it = opt.design_deg.find(d.name);
       if (it != opt.design_deg.end()) deg += d.weight * it->second;
     }
-    return deg * kDeg;
+    return deg * kRadPerDeg;
   };
 
   for (std::size_t k = 0; k + 1 < s.sections.size(); ++k) {

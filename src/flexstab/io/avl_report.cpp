@@ -5,18 +5,17 @@
 #include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
+#include "flexstab/io/finite_result.hpp"
 #include "flexstab/geometry/panel_set.hpp"
 
 namespace flexstab::io {
 
+using core::kRadPerDeg;
+
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
-double finite(double v, const std::string& what) {
-  if (!std::isfinite(v)) throw AnalysisError("result " + what + " is not finite");
-  return v;
-}
 
 /// Fortran G12.5 as gfortran writes it: F editing with 5 significant digits and 4 trailing
 /// blanks for 0.1 <= |x| < 1e5 (and for 0), else E12.5.
@@ -109,8 +108,8 @@ std::string avl_stability_file(const analysis::StabilityResult& r, const analysi
   s += " Standard axis orientation,  X fwd, Z down\n\n";
   s += " Run case:  flexstab\n\n";
   const double pb = fc.phat * ca - fc.rhat * sa, rb = fc.phat * sa + fc.rhat * ca;  // body rates
-  s += fmt::format("  Alpha ={:10.5f}     pb/2V ={:10.5f}     p'b/2V ={:10.5f}\n", fc.alpha / kDeg, pb, fc.phat);
-  s += fmt::format("  Beta  ={:10.5f}     qc/2V ={:10.5f}\n", fc.beta / kDeg, fc.qhat);
+  s += fmt::format("  Alpha ={:10.5f}     pb/2V ={:10.5f}     p'b/2V ={:10.5f}\n", fc.alpha / kRadPerDeg, pb, fc.phat);
+  s += fmt::format("  Beta  ={:10.5f}     qc/2V ={:10.5f}\n", fc.beta / kRadPerDeg, fc.qhat);
   s += fmt::format("  Mach  ={:10.3f}     rb/2V ={:10.5f}     r'b/2V ={:10.5f}\n\n", info.mach, rb, fc.rhat);
   const double cx = -c.CD * ca + c.CL * sa, cz = -(c.CD * sa + c.CL * ca);
   const double cl_body = c.Cl * ca - c.Cn * sa, cn_body = c.Cl * sa + c.Cn * ca;
@@ -126,7 +125,7 @@ std::string avl_stability_file(const analysis::StabilityResult& r, const analysi
   s += fmt::format("      e ={:10.4f}    | Plane\n\n", finite(e, "e"));
   for (std::size_t k = 0; k < m; ++k)
     s += fmt::format("   {:<16}={:10.5f}\n", ps.control_names[k],
-                     (fc.delta.empty() ? 0.0 : fc.delta[k]) / kDeg);
+                     (fc.delta.empty() ? 0.0 : fc.delta[k]) / kRadPerDeg);
   s += "\n" + rule + "\n Stability-axis derivatives...\n\n";
 
   // DERMATS.
@@ -155,7 +154,7 @@ std::string avl_stability_file(const analysis::StabilityResult& r, const analysi
     auto row = [&](const char* lab, const char* name, auto value) {
       std::string line = lab;
       for (std::size_t k = 0; k < m; ++k)
-        line += fmt::format(" {:>5}{} ={:11.6f}", name, k + 1, finite(value(k) * kDeg, std::string(name)));
+        line += fmt::format(" {:>5}{} ={:11.6f}", name, k + 1, finite(value(k) * kRadPerDeg, std::string(name)));
       s += line + "\n";
     };
     const auto& cn = ps.control_names;

@@ -1,8 +1,8 @@
 #include "flexstab/io/case_results.hpp"
 
-#include <numbers>
 
 #include "flexstab/io/hdf5_file.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::io {
 
@@ -31,7 +31,7 @@ void write_case_results(const std::string& path, const std::string& title, const
     g.write_strings("control_names", ps.control_names);
   }
   auto conds = f.group("conditions");
-  const double deg = 180.0 / std::numbers::pi;
+  const double deg = core::kDegPerRad;
   for (const auto& r : results) {
     auto g = conds.group(r.name);
     const auto& fc = r.stability.condition;

@@ -2,21 +2,14 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
+#include "flexstab/io/finite_result.hpp"
 
 namespace flexstab::io {
 
-namespace {
-constexpr double kDeg = 180.0 / std::numbers::pi;
-
-double finite(double v, const std::string& what) {
-  // No NaN reaches a report: a non-finite number is an analysis failure, said as such.
-  if (!std::isfinite(v)) throw AnalysisError("result " + what + " is not finite");
-  return v;
-}
-}  // namespace
+using core::kDegPerRad;
 
 nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis::CoefficientModel& aero,
                               const RunInfo& info) {
@@ -25,8 +18,8 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
   const auto& d = r.derivatives;
   j["geometry"] = info.geometry_file;
   j["mach"] = info.mach;
-  j["alpha_deg"] = r.condition.alpha * kDeg;
-  j["beta_deg"] = r.condition.beta * kDeg;
+  j["alpha_deg"] = r.condition.alpha * kDegPerRad;
+  j["beta_deg"] = r.condition.beta * kDegPerRad;
   j["panels"] = info.panels;
   j["symmetric_solution"] = info.symmetric_solution;
   j["axes"] = "stability axes; derivatives per radian; rates p b/2V, q c/2V, r b/2V";
@@ -73,7 +66,7 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
   s += fmt::format("  geometry {}   panels {}   solution {}\n", info.geometry_file, info.panels,
                    info.symmetric_solution ? "symmetric + antisymmetric halves" : "full span");
   s += fmt::format("  Mach {:.4f}   alpha {:.4f} deg   beta {:.4f} deg\n", info.mach,
-                   r.condition.alpha * kDeg, r.condition.beta * kDeg);
+                   r.condition.alpha * kDegPerRad, r.condition.beta * kDegPerRad);
   s += fmt::format("  Sref {:.5g}   Cref {:.5g}   Bref {:.5g}   Xref {:.5g}\n", ref.sref, ref.cref,
                    ref.bref, ref.point.x());
   // Units and axes said plainly, once, where every number below is read.

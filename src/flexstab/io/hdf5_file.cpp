@@ -29,6 +29,15 @@ void write_dataset(hid_t loc, const std::string& name, hid_t type, int rank, con
   H5Sclose(space);
   check(st, "write dataset " + name, 0);
 }
+
+void write_scalar_attribute(hid_t loc, const std::string& name, hid_t type, const void* value) {
+  const hid_t space = check(H5Screate(H5S_SCALAR), "create dataspace for attribute " + name);
+  const hid_t a = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t st = a >= 0 ? H5Awrite(a, type, value) : -1;
+  if (a >= 0) H5Aclose(a);
+  H5Sclose(space);
+  check(st, "write attribute " + name, 0);
+}
 }  // namespace
 
 H5Group::H5Group(H5Group&& o) noexcept : id_(o.id_) { o.id_ = -1; }
@@ -125,21 +134,11 @@ void H5Group::write_strings(const std::string& name, const std::vector<std::stri
 }
 
 void H5Group::attribute(const std::string& name, double v) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t st = a >= 0 ? H5Awrite(a, H5T_NATIVE_DOUBLE, &v) : -1;
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(space);
-  check(st, "write attribute " + name, 0);
+  write_scalar_attribute(id_, name, H5T_NATIVE_DOUBLE, &v);
 }
 
 void H5Group::int_attribute(const std::string& name, int v) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(id_, name.c_str(), H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t st = a >= 0 ? H5Awrite(a, H5T_NATIVE_INT, &v) : -1;
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(space);
-  check(st, "write attribute " + name, 0);
+  write_scalar_attribute(id_, name, H5T_NATIVE_INT, &v);
 }
 
 void H5Group::attribute(const std::string& name, const std::string& v) {

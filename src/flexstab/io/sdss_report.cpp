@@ -3,21 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <numbers>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
+#include "flexstab/io/finite_result.hpp"
 #include "flexstab/structure/mass_properties.hpp"
 
 namespace flexstab::io {
 
+using core::kDegPerRad;
+
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
-double finite(double v, const std::string& what) {
-  if (!std::isfinite(v)) throw AnalysisError("result " + what + " is not finite");
-  return v;
-}
 
 std::string cell(const std::optional<double>& v, const std::string& what, double scale = 1.0) {
   return v ? fmt::format(" {:>14.6f}", finite(*v * scale, what)) : fmt::format(" {:>14}", "-");
@@ -91,7 +89,7 @@ std::string sdss_table(const ConditionHeader& h, const std::vector<analysis::Col
     s += fmt::format("  divergence dynamic pressure: free-free {}, fixed-free {} (clamp at node {})\n",
                      q_text(el->divergence_free_free), q_text(el->divergence_fixed_free), el->clamp_node);
     s += fmt::format("  free-free deflection: largest translation {:.6g} m, largest rotation {:.6g} deg\n",
-                     el->max_deflection, el->max_twist * kDeg);
+                     el->max_deflection, el->max_twist * kDegPerRad);
     if (!el->rigid_surfaces.empty()) {
       std::string list;
       for (const auto& n : el->rigid_surfaces) list += (list.empty() ? "" : ", ") + n;
@@ -110,14 +108,14 @@ std::string sdss_table(const ConditionHeader& h, const std::vector<analysis::Col
   row("trim", [](const analysis::ColumnResult& c) {
     return fmt::format(" {:>14}", c.trimmed ? "option 1" : (c.trim ? "given (opt 3)" : "none"));
   });
-  row("alpha", [](const analysis::ColumnResult& c) { return cell(c.stability.condition.alpha, "alpha", kDeg); });
-  row("beta", [](const analysis::ColumnResult& c) { return cell(c.stability.condition.beta, "beta", kDeg); });
+  row("alpha", [](const analysis::ColumnResult& c) { return cell(c.stability.condition.alpha, "alpha", kDegPerRad); });
+  row("beta", [](const analysis::ColumnResult& c) { return cell(c.stability.condition.beta, "beta", kDegPerRad); });
   for (std::size_t k = 0; k < h.controls.size(); ++k)
     row("delta " + h.controls[k], [k](const analysis::ColumnResult& c) {
-      return cell(c.stability.condition.delta.empty() ? 0.0 : c.stability.condition.delta[k], "delta", kDeg);
+      return cell(c.stability.condition.delta.empty() ? 0.0 : c.stability.condition.delta[k], "delta", kDegPerRad);
     });
   row("flight path, deg", [](const analysis::ColumnResult& c) {
-    return c.trim ? cell(c.trim->flight_path, "gamma", kDeg) : cell(std::nullopt, "");
+    return c.trim ? cell(c.trim->flight_path, "gamma", kDegPerRad) : cell(std::nullopt, "");
   });
   row("q c/2V (pull-up)", [](const analysis::ColumnResult& c) { return cell(c.stability.condition.qhat, "qhat"); });
   row("CL", [](const analysis::ColumnResult& c) { return cell(c.stability.coefficients.CL, "CL"); });
@@ -139,10 +137,10 @@ std::string sdss_table(const ConditionHeader& h, const std::vector<analysis::Col
   row("static margin", [](const analysis::ColumnResult& c) { return cell(c.statics.static_margin, "static margin"); });
   row("manoeuvre point x", [](const analysis::ColumnResult& c) { return cell(c.statics.maneuver_point, "x_mp"); });
   row("manoeuvre margin", [](const analysis::ColumnResult& c) { return cell(c.statics.maneuver_margin, "h_m - h"); });
-  row("elevator per g, deg", [](const analysis::ColumnResult& c) { return cell(c.statics.elevator_per_g, "d/g", kDeg); });
-  row("alpha per g, deg", [](const analysis::ColumnResult& c) { return cell(c.statics.alpha_per_g, "a/g", kDeg); });
+  row("elevator per g, deg", [](const analysis::ColumnResult& c) { return cell(c.statics.elevator_per_g, "d/g", kDegPerRad); });
+  row("alpha per g, deg", [](const analysis::ColumnResult& c) { return cell(c.statics.alpha_per_g, "a/g", kDegPerRad); });
   row("elevator per V, deg s/m", [](const analysis::ColumnResult& c) {
-    return cell(c.statics.elevator_per_speed, "d/V", kDeg);
+    return cell(c.statics.elevator_per_speed, "d/V", kDegPerRad);
   });
   // Table 6: derivatives, per radian, side by side.
   s += "\n  STABILITY AND CONTROL DERIVATIVES (stability axes, per rad; rates p b/2V, q c/2V, r b/2V)\n" + head + "\n";

@@ -1,20 +1,21 @@
 #include "flexstab/pipeline/case_pipeline.hpp"
 
 #include <algorithm>
-#include <numbers>
 
 #include "flexstab/aero/corrections.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 #include "flexstab/geometry/panel_set.hpp"
 #include "flexstab/structure/flexibility.hpp"
 #include "flexstab/structure/mass_properties.hpp"
 
 namespace flexstab::pipeline {
 
+using core::kRadPerDeg;
+
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double largest(const Eigen::VectorXd& d, const structure::AssembledModel& a, int first) {
   const Eigen::VectorXd full = a.expansion() * d;
@@ -134,7 +135,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   const std::string where = c_.file + ":" + std::to_string(ci.line) + " conditions." + ci.name;
   std::vector<std::string> settings;
   for (const auto& [n, v] : ci.controls_deg) settings.push_back(n + "=" + std::to_string(v));
-  analysis::FlightCondition fc{ci.alpha_deg * kDeg, ci.beta_deg * kDeg, ci.phat, ci.qhat, ci.rhat, {}};
+  analysis::FlightCondition fc{ci.alpha_deg * kRadPerDeg, ci.beta_deg * kRadPerDeg, ci.phat, ci.qhat, ci.rhat, {}};
   fc.delta = config::parse_control_settings(settings, aero.panels().control_names, where);
   out.given = fc;
   // A swept weight or c.g. replaces the mass model's (the structure's inertia relief keeps
@@ -156,7 +157,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   if (ci.trim) {
     analysis::TrimRequest t;
     t.load_factor = ci.trim->load_factor;
-    t.flight_path = ci.trim->flight_path_deg * kDeg;
+    t.flight_path = ci.trim->flight_path_deg * kRadPerDeg;
     t.thrust = ci.trim->thrust;
     auto control = [&](const std::string& name, const char* field) -> std::optional<std::size_t> {
       if (name.empty()) return std::nullopt;
@@ -170,7 +171,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
     t.pitch_control = control(ci.trim->pitch_control, "pitch_control");
     t.roll_control = control(ci.trim->roll_control, "roll_control");
     t.yaw_control = control(ci.trim->yaw_control, "yaw_control");
-    t.bank = ci.trim->bank_deg * kDeg;
+    t.bank = ci.trim->bank_deg * kRadPerDeg;
     t.yawing_moment = ci.trim->yawing_moment;
     trim = t;
     if (!mass)
