@@ -3,7 +3,6 @@
 // analysis at half and a quarter of the panel counts gives the Richardson-extrapolated
 // values and the estimated error of this paneling (analysis/error_estimate.hpp).
 #include <iostream>
-#include <numbers>
 
 #include "drivers/commands.hpp"
 #include "flexstab/analysis/error_estimate.hpp"
@@ -16,17 +15,16 @@
 #include "flexstab/io/derivative_report.hpp"
 #include "flexstab/io/error_estimate_report.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
+#include "flexstab/core/units.hpp"
 
 namespace flexstab::drivers {
 
 namespace {
 struct AeroArgs {
-  std::string geometry;
-  double mach = -1, alpha = 0, beta = 0, p = 0, q = 0, r = 0;
+  GeometryOptions geometry;
+  double alpha = 0, beta = 0, p = 0, q = 0, r = 0;
   std::vector<std::string> controls;
-  bool json = false, full_span = false, skip_bodies = false, linear_forces = false, error_estimate = false,
-       no_strip_matching = false;
-  std::string forces = "vortex";
+  bool json = false, full_span = false, error_estimate = false;
   std::string format;
   double refine = 1.0, cp_fraction = -1;
 };
@@ -57,8 +55,7 @@ void add_aero_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<AeroArgs>();
   auto* cmd = app.add_subcommand("aero", "rigid aerodynamics of an AVL geometry: coefficients, "
                                          "stability and control derivatives, neutral point");
-  cmd->add_option("geometry", args->geometry, "AVL geometry file (.avl)")->required();
-  cmd->add_option("--mach", args->mach, "Mach number (default: the file's)");
+  args->geometry.add_to(cmd);
   cmd->add_option("--alpha", args->alpha, "angle of attack, deg");
   cmd->add_option("--beta", args->beta, "sideslip angle, deg");
   cmd->add_option("--p", args->p, "roll rate p b/2V (stability axes)");
@@ -74,32 +71,18 @@ void add_aero_command(CLI::App& app, Action& action) {
                 "also solve at half and a quarter of the panel counts: Richardson-extrapolated values, "
                 "estimated error of this paneling, observed order");
   cmd->add_flag("--full-span", args->full_span, "solve the whole span (no symmetry split)");
-  cmd->add_flag("--skip-bodies", args->skip_bodies, "skip BODY blocks with a warning");
-  cmd->add_option("--forces", args->forces,
-                  "force model: vortex (default; Kutta-Joukowski on the panels' vorticity with the local "
-                  "velocity), linear (FLEXSTAB's pressure times normal)");
-  cmd->add_flag("--linear-forces", args->linear_forces, "the same as --forces linear");
-  cmd->add_flag("--no-strip-matching", args->no_strip_matching,
-                "keep the strips as Nspan/Sspace give them (no strip edges on other surfaces' trailing lines)");
   cmd->callback([&action, args] {
     action = [args]() {
       const std::string format = output_format(*args);
-      const auto named = aero::force_model_named(args->forces);
-      if (!named) throw InputError("--forces", 0, "forces", "vortex or linear", "'" + args->forces + "'");
-      if (args->linear_forces && *named != aero::ForceModel::linear && args->forces != "vortex")
-        throw InputError("--linear-forces", 0, "forces", "one force model", "--linear-forces with --forces " + args->forces);
-      const aero::ForceModel forces = args->linear_forces ? aero::ForceModel::linear : *named;
       if (!(args->refine > 0)) throw InputError("--refine", 0, "refine", "a positive factor", std::to_string(args->refine));
-      const auto geo = load_geometry(args->geometry, args->skip_bodies);
-      const double mach = command_mach(args->mach, geo);
+      const auto geo = args->geometry.load();
+      const double mach = args->geometry.mach_of(geo);
+      config::CaseInput c = args->geometry.case_of(geo);
       const aero::Reference ref = config::reference_of(geo);
-      config::CaseInput c = pipeline::geometry_case(geo);
       c.cp_chord_fraction = args->cp_fraction > 0 ? std::optional<double>(args->cp_fraction) : std::nullopt;
-      c.strip_matching = !args->no_strip_matching;
-      c.forces = forces;
       aero::AicOptions aopt;
       aopt.symmetry = args->full_span ? aero::SymmetryMode::Full : aero::SymmetryMode::Automatic;
-      const double deg = std::numbers::pi / 180.0;
+      const double deg = core::kRadPerDeg;
       auto solve = [&](double refine) {
         auto l = std::make_unique<Level>();
         c.refine = refine;

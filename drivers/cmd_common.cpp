@@ -6,6 +6,7 @@
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/pipeline/case_pipeline.hpp"
 
 namespace flexstab::drivers {
 
@@ -19,6 +20,33 @@ double command_mach(double option, const config::AvlGeometry& geo) {
   const double mach = option >= 0 ? option : geo.mach;
   config::check_mach(mach, option >= 0 ? "--mach" : geo.file + ": Mach");
   return mach;
+}
+
+void GeometryOptions::add_to(CLI::App* cmd) {
+  cmd->add_option("geometry", geometry, "AVL geometry file (.avl)")->required();
+  cmd->add_option("--mach", mach, "Mach number (default: the file's)");
+  cmd->add_flag("--skip-bodies", skip_bodies, "skip BODY blocks with a warning");
+  cmd->add_option("--forces", forces,
+                  "force model: vortex (default; Kutta-Joukowski on the panels' vorticity with the local "
+                  "velocity), linear (FLEXSTAB's pressure times normal)");
+  cmd->add_flag("--linear-forces", linear_forces, "the same as --forces linear");
+  cmd->add_flag("--no-strip-matching", no_strip_matching,
+                "keep the strips as Nspan/Sspace give them (no strip edges on other surfaces' trailing lines)");
+}
+
+config::AvlGeometry GeometryOptions::load() const { return load_geometry(geometry, skip_bodies); }
+
+double GeometryOptions::mach_of(const config::AvlGeometry& geo) const { return command_mach(mach, geo); }
+
+config::CaseInput GeometryOptions::case_of(const config::AvlGeometry& geo) const {
+  const auto named = aero::force_model_named(forces);
+  if (!named) throw InputError("--forces", 0, "forces", "vortex or linear", "'" + forces + "'");
+  if (linear_forces && *named != aero::ForceModel::linear && forces != "vortex")
+    throw InputError("--linear-forces", 0, "forces", "one force model", "--linear-forces with --forces " + forces);
+  config::CaseInput c = pipeline::geometry_case(geo);
+  c.forces = linear_forces ? aero::ForceModel::linear : *named;
+  c.strip_matching = !no_strip_matching;
+  return c;
 }
 
 void print_paneling_notes(const geometry::PanelSet& ps) {

@@ -18,29 +18,25 @@ namespace flexstab::drivers {
 
 void add_converge_command(CLI::App& app, Action& action) {
   struct Args {
-    std::string geometry;
-    double mach = -1, ratio = 2.0;
+    GeometryOptions geometry;
+    double ratio = 2.0;
     int levels = 3;
-    bool json = false, skip_bodies = false, linear_forces = false;
+    bool json = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("converge", "paneling convergence study of the rigid derivatives");
-  cmd->add_option("geometry", a->geometry, "AVL geometry file")->required();
-  cmd->add_option("--mach", a->mach, "Mach number (default: the file's)");
+  a->geometry.add_to(cmd);
   cmd->add_option("--levels", a->levels, "number of paneling levels (>= 2)");
   cmd->add_option("--ratio", a->ratio, "panel-size ratio between levels (Nchord and Nspan multiply by it)");
   cmd->add_flag("--json", a->json, "print one JSON object");
-  cmd->add_flag("--skip-bodies", a->skip_bodies, "skip BODY blocks with a warning");
-  cmd->add_flag("--linear-forces", a->linear_forces, "FLEXSTAB's linear pressure-times-normal forces");
   cmd->callback([&action, a] {
     action = [a]() {
-      const auto geo = load_geometry(a->geometry, a->skip_bodies);
-      const double mach = command_mach(a->mach, geo);
+      const auto geo = a->geometry.load();
+      const double mach = a->geometry.mach_of(geo);
       if (a->levels < 2) throw InputError("--levels", 0, "levels", "an integer >= 2", std::to_string(a->levels));
       if (!(a->ratio > 1.0)) throw InputError("--ratio", 0, "ratio", "a number > 1", fmt::format("{}", a->ratio));
       const aero::Reference ref = config::reference_of(geo);
-      config::CaseInput c = pipeline::geometry_case(geo);
-      c.forces = a->linear_forces ? aero::ForceModel::linear : aero::ForceModel::vortex;
+      config::CaseInput c = a->geometry.case_of(geo);
       const auto study = analysis::run_convergence_study(a->levels, a->ratio, [&](double refine) {
         c.refine = refine;
         const auto panels = pipeline::panel_stage(c, mach);

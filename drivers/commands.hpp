@@ -15,6 +15,22 @@ namespace flexstab::drivers {
 /// A subcommand's action runs after parsing; it returns the process exit status.
 using Action = std::function<int()>;
 
+/// The options of every command that analyses an AVL geometry (aero, converge): the file,
+/// --mach, --skip-bodies, the force model (--forces, --linear-forces) and --no-strip-matching.
+struct GeometryOptions {
+  std::string geometry;
+  double mach = -1;
+  bool skip_bodies = false, linear_forces = false, no_strip_matching = false;
+  std::string forces = "vortex";
+
+  void add_to(CLI::App* cmd);
+  /// The geometry (its warnings printed), its Mach number and the case the stages take; the
+  /// options checked (one clear InputError each).
+  config::AvlGeometry load() const;
+  double mach_of(const config::AvlGeometry& geo) const;
+  config::CaseInput case_of(const config::AvlGeometry& geo) const;
+};
+
 /// Read an AVL geometry for a command, printing its warnings.
 config::AvlGeometry load_geometry(const std::string& path, bool skip_bodies);
 /// The Mach number of a command: --mach when given (>= 0), else the geometry file's; checked.

@@ -265,6 +265,13 @@ void unique_id(const Card& c, const Map& m, int id, const std::string& what) {
   if (m.count(id)) c.fail(0, "ID", "a unique " + what + " id", std::to_string(id) + " defined twice");
 }
 
+// Field 1 (EID) of an element card: an id no other element (bar, beam, mass, rigid) has.
+int element_id(Deck& d, const Card& c) {
+  const int eid = c.integer(0, "EID");
+  if (!d.element_ids.insert(eid).second) c.fail(0, "EID", "a unique element id", std::to_string(eid) + " twice");
+  return eid;
+}
+
 void read_card(Deck& d, const Card& c) {
   const std::string& n = c.name();
   if (n == "GRID") {
@@ -361,8 +368,7 @@ void read_card(Deck& d, const Card& c) {
   } else if (n == "CBAR" || n == "CBEAM") {
     Element e;
     e.beam = n == "CBEAM";
-    e.eid = c.integer(0, "EID");
-    if (!d.element_ids.insert(e.eid).second) c.fail(0, "EID", "a unique element id", std::to_string(e.eid) + " twice");
+    e.eid = element_id(d, c);
     e.pid = c.integer(1, "PID", e.eid);  // QRG: PID defaults to EID
     e.ga = c.integer(2, "GA");
     e.gb = c.integer(3, "GB");
@@ -384,8 +390,7 @@ void read_card(Deck& d, const Card& c) {
     d.elements.push_back(e);
   } else if (n == "CONM2") {
     Conm2 m;
-    m.eid = c.integer(0, "EID");
-    if (!d.element_ids.insert(m.eid).second) c.fail(0, "EID", "a unique element id", std::to_string(m.eid) + " twice");
+    m.eid = element_id(d, c);
     m.g = c.integer(1, "G");
     m.cid = c.integer(2, "CID", 0);
     if (m.cid < -1) c.fail(2, "CID", ">= -1", std::to_string(m.cid));
@@ -402,8 +407,7 @@ void read_card(Deck& d, const Card& c) {
   } else if (n == "RBAR") {
     Rigid r;
     r.card = n;
-    r.eid = c.integer(0, "EID");
-    if (!d.element_ids.insert(r.eid).second) c.fail(0, "EID", "a unique element id", std::to_string(r.eid) + " twice");
+    r.eid = element_id(d, c);
     const int ga = c.integer(1, "GA"), gb = c.integer(2, "GB");
     const std::string cna = c.text(3), cnb = c.text(4), cma = c.text(5), cmb = c.text(6);
     auto all = [](const std::string& s) {
@@ -422,8 +426,7 @@ void read_card(Deck& d, const Card& c) {
   } else if (n == "RBE2") {
     Rigid r;
     r.card = n;
-    r.eid = c.integer(0, "EID");
-    if (!d.element_ids.insert(r.eid).second) c.fail(0, "EID", "a unique element id", std::to_string(r.eid) + " twice");
+    r.eid = element_id(d, c);
     r.independent = c.integer(1, "GN");
     std::string cm = c.text(2);
     std::sort(cm.begin(), cm.end());
