@@ -16,6 +16,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/io/sdss_report.hpp"
 #include "flexstab/io/sweep_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 #include "flexstab/parallel/task_farm.hpp"

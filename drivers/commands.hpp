@@ -44,5 +44,6 @@ void add_run_command(CLI::App& app, Action& action);
 void add_converge_command(CLI::App& app, Action& action);
 void add_sweep_command(CLI::App& app, Action& action);
 void add_stability_command(CLI::App& app, Action& action);
+void add_modes_command(CLI::App& app, Action& action);
 
 }  // namespace flexstab::drivers

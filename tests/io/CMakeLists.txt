@@ -6,3 +6,5 @@ target_link_libraries(test_stability_command PRIVATE nlohmann_json::nlohmann_jso
 flexstab_add_test(test_structure_results SOURCES test_structure_results.cpp)
 flexstab_add_test(test_aero_command SOURCES test_aero_command.cpp)
 target_link_libraries(test_aero_command PRIVATE nlohmann_json::nlohmann_json)
+flexstab_add_test(test_modes_command SOURCES test_modes_command.cpp)
+target_link_libraries(test_modes_command PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json)

@@ -1,10 +1,13 @@
 // The case pipeline (pipeline/case_pipeline.hpp): each stage asked for alone gives what
 // its room gives directly, and the whole sequence computes each stage once (one panel set
 // and AIC per Mach number, however many conditions). On the shipped flexible transport
-// (examples/transport/flexible.yaml), paneling halved.
+// (examples/transport/flexible.yaml), paneling halved, and, for the AIC stage alone, on an
+// elliptic wing against lifting-line theory.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
@@ -12,6 +15,7 @@
 #include "flexstab/pipeline/case_pipeline.hpp"
 #include "flexstab/structure/flexibility.hpp"
 #include "flexstab/structure/mass_properties.hpp"
+#include "tests/support/wings.hpp"
 
 using namespace flexstab;
 
@@ -36,6 +40,54 @@ TEST(PanelStage, IsTheGeometrysPanelingWithTheCasesRefinement) {
   for (std::size_t j = 0; j < direct.size(); ++j) {
     EXPECT_EQ(ps->xa[j], direct.xa[j]);
     EXPECT_EQ(ps->yb[j], direct.yb[j]);
+  }
+}
+
+// GD + AIC alone, no structure and no mass: what `flexstab aero` runs. Closed forms of an
+// elliptic load (Prandtl lifting line; Katz & Plotkin, Low-Speed Aerodynamics, 2nd ed.,
+// sec. 8.1.2): Trefftz-plane induced drag CDi = CL^2 / (pi A) (span efficiency 1), and the
+// span load c cl / (c_av CL) = (4/pi) sqrt(1 - eta^2), as the strip's mean. A = 8, 6 x 24
+// panels per half: efficiency within 3% of 1 (measured 1.022; AVL 3.32 gives e = 1.0255 on
+// the same paneling at alpha 4: a discrete wake's Trefftz drag), the load within 1.5% of
+// elliptic inboard of eta = 0.8 (measured +1.0% at the root, -1.1% at 0.77). Outboard the
+// constant-pressure panels' load falls below elliptic (-6% at eta 0.956, -11% at 0.995; 48
+// strips the same curve), further than AVL 3.32's on the same paneling (-3% at 0.956): not
+// asserted here.
+TEST(AerodynamicsStage, AloneGivesTheRigidAirplaneOfABareGeometry) {
+  const double aspect = 8.0;
+  const auto g = support::elliptic_wing(aspect, 6, 24);
+  const auto c = pipeline::geometry_case(g);
+  ASSERT_FALSE(c.structure);
+  ASSERT_FALSE(c.mass);
+  const auto ps = pipeline::panel_stage(c, 0.0);
+  const auto aero = pipeline::aerodynamics_stage(c, *ps, config::reference_of(g), 0.0, {});
+  analysis::FlightCondition fc;
+  fc.alpha = 4.0 * std::acos(-1.0) / 180.0;
+  const auto r = aero->analyse(fc);
+  const double CL = r.coefficients.CL;
+  ASSERT_GT(CL, 0.2);
+  ASSERT_TRUE(r.CDi_trefftz);
+  EXPECT_NEAR(*r.CDi_trefftz / (CL * CL / (std::acos(-1.0) * aspect)), 1.0, 0.03);
+
+  // Span load from the stage's pressures: sum of dCp * area over each strip of the right half.
+  const Eigen::VectorXd dcp = aero->pressures(fc);
+  ASSERT_EQ(static_cast<std::size_t>(dcp.size()), ps->size());
+  std::map<int, std::array<double, 3>> strips;  // strip -> {force / q, y0, y1}
+  for (std::size_t j = 0; j < ps->size(); ++j) {
+    if (ps->ya[j] < 0.0 || ps->yb[j] < 0.0) continue;
+    auto& st = strips[ps->strip[j]];
+    st[0] += dcp(static_cast<Eigen::Index>(j)) * ps->area[j];
+    st[1] = ps->ya[j], st[2] = ps->yb[j];
+  }
+  ASSERT_EQ(strips.size(), 24u);
+  const double half = 0.5 * aspect, c_av = g.sref / aspect;
+  for (const auto& [k, st] : strips) {
+    // The strip's mean of sqrt(1 - eta^2): F(eta) = (eta sqrt(1 - eta^2) + asin(eta)) / 2.
+    auto F = [](double e) { return 0.5 * (e * std::sqrt(std::max(1.0 - e * e, 0.0)) + std::asin(std::min(e, 1.0))); };
+    const double e0 = st[1] / half, e1 = st[2] / half;
+    const double load = st[0] / (st[2] - st[1]) / (c_av * CL);
+    const double elliptic = 4.0 / std::acos(-1.0) * (F(e1) - F(e0)) / (e1 - e0);
+    if (e1 <= 0.8) EXPECT_NEAR(load / elliptic, 1.0, 0.015) << "strip " << k << " eta " << e0 << ".." << e1;
   }
 }
 

@@ -5,6 +5,7 @@
 // Rate derivatives with respect to alpha-dot (Table 4) need the unsteady aerodynamics,
 // which is not built yet: the dynamics are quasi-static and the result says so.
 #pragma once
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -68,6 +69,29 @@ struct ColumnInputs {
   /// and trim re-linearizes at each trimmed state until the state stops moving; the tables
   /// are then those of the model linearized at the final state.
   std::function<CoefficientModel(const FlightCondition&)> linearized, linearized_at_dq;
+};
+
+/// What an SD&SS report says about the elastic solution of the condition (absent: rigid only).
+struct ElasticSummary {
+  double dynamic_pressure = 0;                ///< Pa
+  double divergence_free_free = 0;            ///< q_D, Pa (infinity: none)
+  double divergence_fixed_free = 0;
+  int clamp_node = -1;
+  std::vector<std::string> rigid_surfaces;    ///< surfaces no elastic axis carries
+  double max_deflection = 0;                  ///< m, largest nodal translation (free-free)
+  double max_twist = 0;                       ///< rad, largest nodal rotation (free-free)
+};
+
+/// The condition an SD&SS report is about: its name, Mach number, air data, mass and
+/// moment reference, the control names of its columns.
+struct ConditionHeader {
+  std::string name, title, geometry_file;
+  double mach = 0;
+  std::optional<double> altitude, density, speed;  ///< SI
+  double dynamic_pressure = 0;                     ///< Pa (0: not given)
+  std::optional<double> mass;                      ///< kg
+  std::array<double, 3> moment_reference{0, 0, 0}; ///< geometry units
+  std::vector<std::string> controls;
 };
 
 ColumnResult analyse_column(const std::string& name, const ColumnInputs& in, const FlightCondition& given,

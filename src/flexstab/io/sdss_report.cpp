@@ -72,8 +72,8 @@ nlohmann::json structure_json(const std::string& source, const structure::Assemb
   return j;
 }
 
-std::string sdss_table(const ConditionHeader& h, const std::vector<analysis::ColumnResult>& cols,
-                       const std::optional<ElasticSummary>& el) {
+std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& cols,
+                       const std::optional<analysis::ElasticSummary>& el) {
   std::string s;
   s += fmt::format("=== condition {} ===   {}\n", h.name, h.title);
   s += fmt::format("  Mach {:.4f}", h.mach);
@@ -189,8 +189,8 @@ std::string sdss_table(const ConditionHeader& h, const std::vector<analysis::Col
   return s;
 }
 
-nlohmann::json sdss_json(const ConditionHeader& h, const std::vector<analysis::ColumnResult>& cols,
-                         const std::optional<ElasticSummary>& el) {
+nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& cols,
+                         const std::optional<analysis::ElasticSummary>& el) {
   nlohmann::json j;
   j["name"] = h.name;
   j["mach"] = h.mach;

@@ -15,27 +15,6 @@
 
 namespace flexstab::io {
 
-/// What the report says about the elastic solution of the condition (absent: rigid only).
-struct ElasticSummary {
-  double dynamic_pressure = 0;                ///< Pa
-  double divergence_free_free = 0;            ///< q_D, Pa (infinity: none)
-  double divergence_fixed_free = 0;
-  int clamp_node = -1;
-  std::vector<std::string> rigid_surfaces;    ///< surfaces no elastic axis carries
-  double max_deflection = 0;                  ///< m, largest nodal translation (free-free)
-  double max_twist = 0;                       ///< rad, largest nodal rotation (free-free)
-};
-
-struct ConditionHeader {
-  std::string name, title, geometry_file;
-  double mach = 0;
-  std::optional<double> altitude, density, speed;  ///< SI
-  double dynamic_pressure = 0;                     ///< Pa (0: not given)
-  std::optional<double> mass;                      ///< kg
-  std::array<double, 3> moment_reference{0, 0, 0}; ///< geometry units
-  std::vector<std::string> controls;
-};
-
 /// The structure's summary (FLEXSTAB's ISIC/NM printout): source, nodes and DOFs, total
 /// mass, c.g. and inertia tensor about it, the free-free and fixed-free flexibility sizes,
 /// and the vibration modes in Hz and rad/s.
@@ -44,10 +23,10 @@ std::string structure_table(const std::string& source, const structure::Assemble
 nlohmann::json structure_json(const std::string& source, const structure::AssembledModel& model,
                               const structure::NormalModes& modes, int clamp_node);
 
-std::string sdss_table(const ConditionHeader& h, const std::vector<analysis::ColumnResult>& columns,
-                       const std::optional<ElasticSummary>& elastic);
+std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& columns,
+                       const std::optional<analysis::ElasticSummary>& elastic);
 
-nlohmann::json sdss_json(const ConditionHeader& h, const std::vector<analysis::ColumnResult>& columns,
-                         const std::optional<ElasticSummary>& elastic);
+nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& columns,
+                         const std::optional<analysis::ElasticSummary>& elastic);
 
 }  // namespace flexstab::io

@@ -193,7 +193,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   out.columns.push_back(analysis::analyse_column("rigid", {&rigid_model, nullptr, 0.0, table, &rigid_model, {}, {}}, fc, air,
                                                  mass, trim));
   if (!flex_) return out;
-  io::ElasticSummary es;
+  analysis::ElasticSummary es;
   es.dynamic_pressure = air->dynamic_pressure;
   es.clamp_node = flex_->clamp;
   es.rigid_surfaces = s.coupling.rigid_surfaces;

@@ -17,7 +17,6 @@
 #include "flexstab/analysis/flight_analysis.hpp"
 #include "flexstab/analysis/static_elastic.hpp"
 #include "flexstab/config/case_input.hpp"
-#include "flexstab/io/sdss_report.hpp"
 #include "flexstab/structure/normal_modes.hpp"
 
 namespace flexstab::pipeline {
@@ -43,9 +42,9 @@ struct MachStage {
 /// The SD&SS of one condition.
 struct ConditionAnalysis {
   analysis::FlightCondition given;
-  io::ConditionHeader header;
+  analysis::ConditionHeader header;
   std::vector<analysis::ColumnResult> columns;  ///< empty: rigid aerodynamics only
-  std::optional<io::ElasticSummary> elastic;
+  std::optional<analysis::ElasticSummary> elastic;
   Eigen::VectorXd deflection_free_free, deflection_fixed_free;
 };
 

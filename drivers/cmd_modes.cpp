@@ -1,0 +1,51 @@
+// flexstab modes CASE.yaml: the structure side of a case alone (FLEXSTAB's ISIC/ESIC + NM,
+// pipeline::structure_stage): assembled model, mass properties, free-free and fixed-free
+// flexibility, vibration modes. No aerodynamics is built. Prints the structure table (or,
+// with --json, the same numbers as JSON) and writes modes.h5 + modes.xdmf (mode shapes for
+// ParaView) in the case's output folder.
+#include <filesystem>
+#include <iostream>
+
+#include "drivers/commands.hpp"
+#include "flexstab/config/case_input.hpp"
+#include "flexstab/core/error.hpp"
+#include "flexstab/io/sdss_report.hpp"
+#include "flexstab/io/structure_results.hpp"
+#include "flexstab/pipeline/case_pipeline.hpp"
+
+namespace flexstab::drivers {
+
+void add_modes_command(CLI::App& app, Action& action) {
+  struct Args {
+    std::string file;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("modes", "the structure of a case alone: mass properties, flexibility, "
+                                          "vibration modes (no aerodynamics)");
+  cmd->add_option("case", a->file, "YAML case file with a structure: block")->required();
+  cmd->add_flag("--json", a->json, "print the numbers as one JSON object instead of the table");
+  cmd->callback([&action, a] {
+    action = [a]() {
+      const auto c = config::read_case(a->file);
+      if (!c.structure)
+        throw InputError(a->file, 0, "structure", "a structure: block (flexstab modes analyses it alone)", "none");
+      for (const auto& w : c.structure->warnings) std::cerr << "flexstab: warning: structure: " << w << "\n";
+      const auto flex = pipeline::structure_stage(*c.structure);
+      const auto dir = std::filesystem::path(c.output_directory);
+      std::filesystem::create_directories(dir);
+      std::filesystem::remove(dir / "modes.h5");  // a fresh file, not an extended old one
+      io::write_structure_results((dir / "modes.h5").string(), (dir / "modes.xdmf").string(), flex->assembled,
+                                  flex->modes, {&flex->free_free, "free-free (mean axes)"});
+      if (a->json)
+        std::cout << io::structure_json(c.structure->source, flex->assembled, flex->modes, flex->clamp).dump(2)
+                  << "\n";
+      else
+        std::cout << io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp);
+      std::cerr << "flexstab: wrote " << (dir / "modes.h5").string() << ", modes.xdmf\n";
+      return 0;
+    };
+  });
+}
+
+}  // namespace flexstab::drivers
