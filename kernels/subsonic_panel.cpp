@@ -242,23 +242,36 @@ void pass_algebra(const PanelFrame& f, const double* px, const double* py, const
 
 // Pass 3 (SIMD): combine (S11)-(S13), scale to per-unit-dCp physical velocity, rotate to
 // global axes and store the tile column.
+// (S11)-(S13) at point k: the velocity per unit K' in the panel frame (xi, eta, n);
+// c_wake = tL - tT, hoisted by the callers with the constants.
+struct FrameVelocity {
+  double vxi, veta, vn;
+};
+constexpr double kInv4Pi = 1.0 / (4.0 * kPi), kInv2Pi = 1.0 / (2.0 * kPi);
+__attribute__((always_inline)) inline FrameVelocity frame_velocity(const PanelFrame& f, double c_wake,
+                                                                   const Scratch& s, std::size_t k) {
+  const double inv4pi = kInv4Pi, inv2pi = kInv2Pi;
+  const double theta_p = s.zp_re[k], theta_w = s.zw_re[k];
+  FrameVelocity r;
+  // (S11) tangential streamwise: v_xi = Sn_panel = Theta_P / (2 pi), per unit K'.
+  r.vxi = theta_p * inv2pi;
+  // (S12) tangential spanwise.
+  r.veta = (-f.tL * (theta_p + theta_w) + f.tT * theta_w) * inv2pi + s.ve_alg[k] * inv4pi;
+  // (S13) normal.
+  r.vn = (f.secL * s.arg_le[k] - f.secT * s.arg_te[k] + f.tL * s.arg_b[k] + c_wake * s.wake_diff[k] +
+          s.vn_alg[k]) * inv4pi;
+  return r;
+}
+
 void pass_combine(const PanelFrame& f, std::size_t n, const Scratch& s, double* u, double* v,
                   double* w) {
-  const double inv4pi = 1.0 / (4.0 * kPi), inv2pi = 1.0 / (2.0 * kPi);
   const double c_wake = f.tL - f.tT;
 #pragma omp simd
   for (std::size_t k = 0; k < n; ++k) {
-    const double theta_p = s.zp_re[k], theta_w = s.zw_re[k];
-    // (S11) tangential streamwise: v_xi = Sn_panel = Theta_P / (2 pi), per unit K'.
-    const double vxi = theta_p * inv2pi;
-    // (S12) tangential spanwise.
-    const double veta = (-f.tL * (theta_p + theta_w) + f.tT * theta_w) * inv2pi + s.ve_alg[k] * inv4pi;
-    // (S13) normal.
-    const double vn = (f.secL * s.arg_le[k] - f.secT * s.arg_te[k] + f.tL * s.arg_b[k] +
-                       c_wake * s.wake_diff[k] + s.vn_alg[k]) * inv4pi;
+    const FrameVelocity fv = frame_velocity(f, c_wake, s, k);
     // (S2): u = u'/beta with K' = beta K, so u/V per unit dCp = vxi / 2; v, w scale by beta/2.
-    const double vl = f.half_beta * veta, wl = f.half_beta * vn;
-    u[k] = 0.5 * vxi;
+    const double vl = f.half_beta * fv.veta, wl = f.half_beta * fv.vn;
+    u[k] = 0.5 * fv.vxi;
     v[k] = vl * f.sy - wl * f.sz;
     w[k] = vl * f.sz + wl * f.sy;
   }
@@ -453,17 +466,12 @@ void pass_transcendental_nw(std::size_t n, Scratch& s) {
 // pass_combine followed by the dot product with the point normals.
 void pass_combine_nw(const PanelFrame& f, std::size_t n, const Scratch& s, const double* nx,
                      const double* ny, const double* nz, double* out) {
-  const double inv4pi = 1.0 / (4.0 * kPi), inv2pi = 1.0 / (2.0 * kPi);
   const double c_wake = f.tL - f.tT;
 #pragma omp simd
   for (std::size_t k = 0; k < n; ++k) {
-    const double theta_p = s.zp_re[k], theta_w = s.zw_re[k];
-    const double vxi = theta_p * inv2pi;
-    const double veta = (-f.tL * (theta_p + theta_w) + f.tT * theta_w) * inv2pi + s.ve_alg[k] * inv4pi;
-    const double vn = (f.secL * s.arg_le[k] - f.secT * s.arg_te[k] + f.tL * s.arg_b[k] +
-                       c_wake * s.wake_diff[k] + s.vn_alg[k]) * inv4pi;
+    const FrameVelocity fv = frame_velocity(f, c_wake, s, k);
     const double ne = ny[k] * f.sy + nz[k] * f.sz, nn = -ny[k] * f.sz + nz[k] * f.sy;
-    out[k] = nx[k] * (0.5 * vxi) + f.half_beta * (ne * veta + nn * vn);
+    out[k] = nx[k] * (0.5 * fv.vxi) + f.half_beta * (ne * fv.veta + nn * fv.vn);
   }
 }
 

@@ -211,6 +211,54 @@ __attribute__((noinline)) EdgeIntegrals edge_integrals(double X0, double z, doub
   return r;
 }
 
+// Both tiles' work items: a chunk of points x a run of consecutive panels, handed to
+// run(ib, ie, jb, je) as tile-relative ranges [ib, ie) of points and [jb, je) of panels.
+// Along a run, a panel whose leading edge is bit-identical to the previous panel's trailing
+// edge (chordwise neighbours) reuses that edge's integrals; the edge result depends on the
+// edge alone, so the tile is bit-identical whatever the blocking.
+template <class Run>
+void for_each_chunk_run(Block block, Run&& run) {
+  using idx = std::ptrdiff_t;
+  const idx ni = static_cast<idx>(block.i1 - block.i0);
+  const idx nj = static_cast<idx>(block.j1 - block.j0);
+  const idx nchunk = (ni + static_cast<idx>(kChunk) - 1) / static_cast<idx>(kChunk);
+  const idx nrun = (nj + static_cast<idx>(kPanelRun) - 1) / static_cast<idx>(kPanelRun);
+#pragma omp parallel for collapse(2) schedule(dynamic, 1)
+  for (idx cc = 0; cc < nchunk; ++cc) {
+    for (idx rr = 0; rr < nrun; ++rr) {
+      const idx ib = cc * static_cast<idx>(kChunk);
+      const idx jb = rr * static_cast<idx>(kPanelRun);
+      run(ib, std::min(ni, ib + static_cast<idx>(kChunk)), jb, std::min(nj, jb + static_cast<idx>(kPanelRun)));
+    }
+  }
+}
+
+// A field point in a panel's frame: x, the span station eta along t, the normal offset
+// zeta (0 in the plane: the mean of the two faces), the edges' span [s1, s2] relative to it.
+struct LocalPoint {
+  double x, eta, zeta, s1, s2;
+};
+
+inline LocalPoint local_point(const SupersonicFrame& f, double x, double y, double z) {
+  const double dyp = y - f.ya, dzp = z - f.za;
+  LocalPoint p;
+  p.x = x;
+  p.eta = dyp * f.ty + dzp * f.tz;
+  p.zeta = -dyp * f.tz + dzp * f.ty;
+  if (std::fabs(p.zeta) < f.eps_plane) p.zeta = 0.0;
+  p.s1 = -p.eta;
+  p.s2 = f.span - p.eta;
+  return p;
+}
+
+// X0 of an edge through (x_edge, m) at the point's station; a point on the edge line itself
+// is moved eps downstream of it.
+inline double edge_offset(const LocalPoint& p, double x_edge, double m, double eps) {
+  double X = p.x - (x_edge + m * p.eta);
+  if (p.zeta == 0.0 && std::fabs(X) < eps) X = eps;
+  return X;
+}
+
 }  // namespace
 
 void velocity_tile_supersonic(const Panels& panels, const Points& points, double mach,
@@ -222,68 +270,44 @@ void velocity_tile_supersonic(const Panels& panels, const Points& points, double
   const double B = std::sqrt(B2);
   const double scale = 1.0 / (4.0 * kPi);
   using idx = std::ptrdiff_t;
-  const idx ni = static_cast<idx>(block.i1 - block.i0);
-  const idx nj = static_cast<idx>(block.j1 - block.j0);
-  const idx nchunk = (ni + static_cast<idx>(kChunk) - 1) / static_cast<idx>(kChunk);
-  const idx nrun = (nj + static_cast<idx>(kPanelRun) - 1) / static_cast<idx>(kPanelRun);
   const double* px = points.x; const double* py = points.y; const double* pz = points.z;
   double* ou = out.u; double* ov = out.v; double* ow = out.w;
   const std::size_t ld = out.ld;
 
-  // Work item: a chunk of points x a run of consecutive panels. Along a run, a panel whose
-  // leading edge is bit-identical to the previous panel's trailing edge (chordwise
-  // neighbours) reuses that edge's integrals; the edge result depends on the edge alone,
-  // so the tile is bit-identical whatever the blocking.
-#pragma omp parallel for collapse(2) schedule(dynamic, 1)
-  for (idx cc = 0; cc < nchunk; ++cc) {
-    for (idx rr = 0; rr < nrun; ++rr) {
-      const idx ib = cc * static_cast<idx>(kChunk);
-      const idx ie = std::min(ni, ib + static_cast<idx>(kChunk));
-      const idx jb = rr * static_cast<idx>(kPanelRun);
-      const idx je = std::min(nj, jb + static_cast<idx>(kPanelRun));
-      double cache_u[kChunk], cache_v[kChunk], cache_w[kChunk];  // previous trailing edge
-      SupersonicFrame prev;  // degenerate: nothing to reuse
-      for (idx jj = jb; jj < je; ++jj) {
-        const std::size_t j = block.j0 + static_cast<std::size_t>(jj);
-        const std::size_t col = static_cast<std::size_t>(jj) * ld;
-        const SupersonicFrame f(panels, j, B2);
-        if (f.degenerate) {  // no area, no influence
-          for (idx i = ib; i < ie; ++i) { ou[col + i] = 0.0; ov[col + i] = 0.0; ow[col + i] = 0.0; }
-          prev = SupersonicFrame();
-          continue;
-        }
-        const bool reuse = f.follows(prev);
-        for (idx i = ib; i < ie; ++i) {
-          const std::size_t ip = block.i0 + static_cast<std::size_t>(i);
-          const idx k = i - ib;
-          const double x = px[ip], dyp = py[ip] - f.ya, dzp = pz[ip] - f.za;
-          const double eta = dyp * f.ty + dzp * f.tz;
-          double zeta = -dyp * f.tz + dzp * f.ty;
-          if (std::fabs(zeta) < f.eps_plane) zeta = 0.0;  // in the plane: mean of the two faces
-          const double s1 = -eta, s2 = f.span - eta;
-          EdgeIntegrals le;
-          if (reuse) {
-            le = {cache_u[k], cache_v[k], cache_w[k]};
-          } else {
-            double X = x - (f.xa + f.m_le * eta);
-            if (zeta == 0.0 && std::fabs(X) < f.eps_le) X = f.eps_le;  // on the edge line
-            le = edge_integrals(X, zeta, f.m_le, f.al_le, f.p_le, B, B2, s1, s2, f.rho2_min);
-          }
-          double X = x - (f.xte_a + f.m_te * eta);
-          if (zeta == 0.0 && std::fabs(X) < f.eps_te) X = f.eps_te;
-          const EdgeIntegrals te = edge_integrals(X, zeta, f.m_te, f.al_te, f.p_te, B, B2, s1, s2, f.rho2_min);
-          cache_u[k] = te.u; cache_v[k] = te.v; cache_w[k] = te.w;
-          const double ul = scale * (le.u - te.u);
-          const double vl = scale * (le.v - te.v);
-          const double wl = scale * (le.w - te.w);
-          ou[col + i] = ul;
-          ov[col + i] = vl * f.ty - wl * f.tz;
-          ow[col + i] = vl * f.tz + wl * f.ty;
-        }
-        prev = f;
+  for_each_chunk_run(block, [&](idx ib, idx ie, idx jb, idx je) {
+    double cache_u[kChunk], cache_v[kChunk], cache_w[kChunk];  // previous trailing edge
+    SupersonicFrame prev;  // degenerate: nothing to reuse
+    for (idx jj = jb; jj < je; ++jj) {
+      const std::size_t j = block.j0 + static_cast<std::size_t>(jj);
+      const std::size_t col = static_cast<std::size_t>(jj) * ld;
+      const SupersonicFrame f(panels, j, B2);
+      if (f.degenerate) {  // no area, no influence
+        for (idx i = ib; i < ie; ++i) { ou[col + i] = 0.0; ov[col + i] = 0.0; ow[col + i] = 0.0; }
+        prev = SupersonicFrame();
+        continue;
       }
+      const bool reuse = f.follows(prev);
+      for (idx i = ib; i < ie; ++i) {
+        const std::size_t ip = block.i0 + static_cast<std::size_t>(i);
+        const idx k = i - ib;
+        const LocalPoint p = local_point(f, px[ip], py[ip], pz[ip]);
+        const EdgeIntegrals le =
+            reuse ? EdgeIntegrals{cache_u[k], cache_v[k], cache_w[k]}
+                  : edge_integrals(edge_offset(p, f.xa, f.m_le, f.eps_le), p.zeta, f.m_le, f.al_le, f.p_le, B, B2,
+                                   p.s1, p.s2, f.rho2_min);
+        const EdgeIntegrals te = edge_integrals(edge_offset(p, f.xte_a, f.m_te, f.eps_te), p.zeta, f.m_te, f.al_te,
+                                                f.p_te, B, B2, p.s1, p.s2, f.rho2_min);
+        cache_u[k] = te.u; cache_v[k] = te.v; cache_w[k] = te.w;
+        const double ul = scale * (le.u - te.u);
+        const double vl = scale * (le.v - te.v);
+        const double wl = scale * (le.w - te.w);
+        ou[col + i] = ul;
+        ov[col + i] = vl * f.ty - wl * f.tz;
+        ow[col + i] = vl * f.tz + wl * f.ty;
+      }
+      prev = f;
     }
-  }
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -330,77 +354,53 @@ void normalwash_tile_supersonic(const Panels& panels, const Points& points, cons
   const double B = std::sqrt(B2);
   const double scale = 1.0 / (4.0 * kPi);
   using idx = std::ptrdiff_t;
-  const idx ni = static_cast<idx>(block.i1 - block.i0);
-  const idx nj = static_cast<idx>(block.j1 - block.j0);
-  const idx nchunk = (ni + static_cast<idx>(kChunk) - 1) / static_cast<idx>(kChunk);
-  const idx nrun = (nj + static_cast<idx>(kPanelRun) - 1) / static_cast<idx>(kPanelRun);
   const double* px = points.x; const double* py = points.y; const double* pz = points.z;
   const double* nxs = normals.x; const double* nys = normals.y; const double* nzs = normals.z;
 
-  // Same work items and edge reuse as velocity_tile_supersonic.
-#pragma omp parallel for collapse(2) schedule(dynamic, 1)
-  for (idx cc = 0; cc < nchunk; ++cc) {
-    for (idx rr = 0; rr < nrun; ++rr) {
-      const idx ib = cc * static_cast<idx>(kChunk);
-      const idx ie = std::min(ni, ib + static_cast<idx>(kChunk));
-      const idx jb = rr * static_cast<idx>(kPanelRun);
-      const idx je = std::min(nj, jb + static_cast<idx>(kPanelRun));
-      double cache[kChunk];  // previous panel's projected trailing-edge integral
-      SupersonicFrame prev;  // degenerate: nothing to reuse
-      for (idx jj = jb; jj < je; ++jj) {
-        const std::size_t j = block.j0 + static_cast<std::size_t>(jj);
-        double* col = tile + static_cast<std::size_t>(jj) * ld;
-        const SupersonicFrame f(panels, j, B2);
-        if (f.degenerate) {
-          for (idx i = ib; i < ie; ++i) col[i] = 0.0;
-          prev = SupersonicFrame();
-          continue;
-        }
-        const bool reuse = f.follows(prev);
-        const double ty = f.ty, tz = f.tz;
-        for (idx i = ib; i < ie; ++i) {
-          const std::size_t ip = block.i0 + static_cast<std::size_t>(i);
-          const idx k = i - ib;
-          const double x = px[ip], dyp = py[ip] - f.ya, dzp = pz[ip] - f.za;
-          const double eta = dyp * ty + dzp * tz;
-          double zeta = -dyp * tz + dzp * ty;
-          if (std::fabs(zeta) < f.eps_plane) zeta = 0.0;
-          const double s1 = -eta, s2 = f.span - eta;
-          const double cu = nxs[ip], ce = nys[ip] * ty + nzs[ip] * tz, cn = -nys[ip] * tz + nzs[ip] * ty;
-          // Edges that miss the point's forward Mach cone: a point of the cone has
-          // a = X0 - m s >= B rho >= B max(|s|, |z|). a - B |z| is linear in s and a - B |s|
-          // concave and piecewise linear (kink at s = 0), so their maxima over the edge are
-          // at its ends (and s = 0); if either is <= 0 no part of the edge is in the cone and
-          // its integral is zero. Most pairs of a wing's own block (upstream, or beside the
-          // cone) stop here, before the call, square root and divisions of edge_normalwash.
-          const double bz = B * std::fabs(zeta);
-          const bool straddle = s1 < 0.0 && s2 > 0.0;
-          auto misses = [&](double X, double m) {
-            const double a1 = X - m * s1, a2 = X - m * s2;
-            const double g = std::max(a1 - B * std::fabs(s1), a2 - B * std::fabs(s2));
-            return std::max(a1, a2) <= bz || (straddle ? std::max(g, X) : g) <= 0.0;
-          };
-          double le;
-          if (reuse) {
-            le = cache[k];
-          } else {
-            double X = x - (f.xa + f.m_le * eta);
-            if (zeta == 0.0 && std::fabs(X) < f.eps_le) X = f.eps_le;
-            le = misses(X, f.m_le) ? 0.0
-                                   : edge_normalwash(X, zeta, f.m_le, f.al_le, f.p_le, B, B2, s1, s2, f.rho2_min, cu, ce, cn);
-          }
-          double X = x - (f.xte_a + f.m_te * eta);
-          if (zeta == 0.0 && std::fabs(X) < f.eps_te) X = f.eps_te;
-          const double te = misses(X, f.m_te)
-                                ? 0.0
-                                : edge_normalwash(X, zeta, f.m_te, f.al_te, f.p_te, B, B2, s1, s2, f.rho2_min, cu, ce, cn);
-          cache[k] = te;
-          col[i] = scale * (le - te);
-        }
-        prev = f;
+  for_each_chunk_run(block, [&](idx ib, idx ie, idx jb, idx je) {
+    double cache[kChunk];  // previous panel's projected trailing-edge integral
+    SupersonicFrame prev;  // degenerate: nothing to reuse
+    for (idx jj = jb; jj < je; ++jj) {
+      const std::size_t j = block.j0 + static_cast<std::size_t>(jj);
+      double* col = tile + static_cast<std::size_t>(jj) * ld;
+      const SupersonicFrame f(panels, j, B2);
+      if (f.degenerate) {
+        for (idx i = ib; i < ie; ++i) col[i] = 0.0;
+        prev = SupersonicFrame();
+        continue;
       }
+      const bool reuse = f.follows(prev);
+      const double ty = f.ty, tz = f.tz;
+      for (idx i = ib; i < ie; ++i) {
+        const std::size_t ip = block.i0 + static_cast<std::size_t>(i);
+        const idx k = i - ib;
+        const LocalPoint p = local_point(f, px[ip], py[ip], pz[ip]);
+        const double cu = nxs[ip], ce = nys[ip] * ty + nzs[ip] * tz, cn = -nys[ip] * tz + nzs[ip] * ty;
+        // Edges that miss the point's forward Mach cone: a point of the cone has
+        // a = X0 - m s >= B rho >= B max(|s|, |z|). a - B |z| is linear in s and a - B |s|
+        // concave and piecewise linear (kink at s = 0), so their maxima over the edge are
+        // at its ends (and s = 0); if either is <= 0 no part of the edge is in the cone and
+        // its integral is zero. Most pairs of a wing's own block (upstream, or beside the
+        // cone) stop here, before the call, square root and divisions of edge_normalwash.
+        const double bz = B * std::fabs(p.zeta);
+        const bool straddle = p.s1 < 0.0 && p.s2 > 0.0;
+        auto misses = [&](double X, double m) {
+          const double a1 = X - m * p.s1, a2 = X - m * p.s2;
+          const double g = std::max(a1 - B * std::fabs(p.s1), a2 - B * std::fabs(p.s2));
+          return std::max(a1, a2) <= bz || (straddle ? std::max(g, X) : g) <= 0.0;
+        };
+        auto edge = [&](double X, double m, double alpha, double pm) {
+          return misses(X, m) ? 0.0
+                              : edge_normalwash(X, p.zeta, m, alpha, pm, B, B2, p.s1, p.s2, f.rho2_min, cu, ce, cn);
+        };
+        const double le = reuse ? cache[k] : edge(edge_offset(p, f.xa, f.m_le, f.eps_le), f.m_le, f.al_le, f.p_le);
+        const double te = edge(edge_offset(p, f.xte_a, f.m_te, f.eps_te), f.m_te, f.al_te, f.p_te);
+        cache[k] = te;
+        col[i] = scale * (le - te);
+      }
+      prev = f;
     }
-  }
+  });
 }
 
 }  // namespace flexstab::kernels
