@@ -223,6 +223,16 @@ class Parser {
     return true;
   }
 
+  /// The chord range "X1 X2" on an airfoil keyword's own line (NACA, AIRFOIL, AFILE): the
+  /// part of the airfoil the section uses, 0 1 when not given.
+  std::pair<double, double> keyword_chord_range(const Line& kl, const std::string& what) const {
+    double x1 = 0, x2 = 1;
+    auto kt = split_fields(kl.text);
+    kt.erase(kt.begin());
+    chord_range(kt, kl, what, x1, x2);
+    return {x1, x2};
+  }
+
   // ---------------------------------------------------------------------------
   void header() {
     if (lines_.empty()) fail(0, "title", "an AVL geometry file (title line first)", "an empty file");
@@ -461,10 +471,7 @@ class Parser {
 
   void naca(const Line& kl) {
     AvlSection& s = need_section(kl, "NACA");
-    double x1 = 0, x2 = 1;
-    auto kt = split_fields(kl.text);
-    kt.erase(kt.begin());
-    chord_range(kt, kl, "NACA", x1, x2);
+    auto [x1, x2] = keyword_chord_range(kl, "NACA");
     const Line& d = data_line(kl.no, "NACA designation", "the line with the 4 NACA digits");
     auto dt = split_fields(d.text);
     if (dt.empty()) fail(d.no, "NACA designation", "4 digits (e.g. 2412)", quote(d.text));
@@ -484,10 +491,7 @@ class Parser {
 
   void airfoil(const Line& kl) {
     AvlSection& s = need_section(kl, "AIRFOIL");
-    double x1 = 0, x2 = 1;
-    auto kt = split_fields(kl.text);
-    kt.erase(kt.begin());
-    chord_range(kt, kl, "AIRFOIL", x1, x2);
+    auto [x1, x2] = keyword_chord_range(kl, "AIRFOIL");
     AirfoilCoordinates c;
     // Coordinate lines run until a line that does not start with a number.
     while (pos_ < lines_.size() && starts_with_number(lines_[pos_])) {
@@ -507,10 +511,7 @@ class Parser {
 
   void afile(const Line& kl) {
     AvlSection& s = need_section(kl, "AFILE");
-    double x1 = 0, x2 = 1;
-    auto kt = split_fields(kl.text);
-    kt.erase(kt.begin());
-    chord_range(kt, kl, "AFILE", x1, x2);
+    auto [x1, x2] = keyword_chord_range(kl, "AFILE");
     const Line& d = data_line(kl.no, "AFILE filename", "the airfoil file name line");
     std::string name, rest;
     if (d.text[0] == '"') {

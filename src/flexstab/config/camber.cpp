@@ -128,40 +128,31 @@ std::string point_text(const Point& p) {
 
 // ---------------------------------------------------------------------------------
 
-double CamberLine::slope(double x_over_c) const {
-  const double xc = std::clamp(x_over_c, 0.0, 1.0);
-  const double xs = x1 + xc * (x2 - x1);
-  switch (kind) {
-    case Kind::flat:
-      return 0.0;
-    case Kind::naca4: {
-      const double m = (naca / 1000) / 100.0;
-      const double p = ((naca / 100) % 10) / 10.0;
-      return naca_slope(m, p, xs);
+namespace {
+
+// The source mean line at x/c of a section (the section carries the source's chord range
+// [x1, x2]): z/c of the source chord and dz/dx.
+HermiteValue source_shape(const CamberLine& c, double x_over_c) {
+  const double xs = c.x1 + std::clamp(x_over_c, 0.0, 1.0) * (c.x2 - c.x1);
+  switch (c.kind) {
+    case CamberLine::Kind::flat:
+      return {0.0, 0.0};
+    case CamberLine::Kind::naca4: {
+      const double m = (c.naca / 1000) / 100.0;
+      const double p = ((c.naca / 100) % 10) / 10.0;
+      return {naca_z(m, p, xs), naca_slope(m, p, xs)};
     }
-    case Kind::tabulated:
-      return hermite(node_x, node_z, node_dzdx, xs).dydx;
+    case CamberLine::Kind::tabulated:
+      return hermite(c.node_x, c.node_z, c.node_dzdx, xs);
   }
-  return 0.0;
+  return {0.0, 0.0};
 }
 
-double CamberLine::z(double x_over_c) const {
-  const double xc = std::clamp(x_over_c, 0.0, 1.0);
-  const double xs = x1 + xc * (x2 - x1);
-  const double span = x2 - x1;
-  switch (kind) {
-    case Kind::flat:
-      return 0.0;
-    case Kind::naca4: {
-      const double m = (naca / 1000) / 100.0;
-      const double p = ((naca / 100) % 10) / 10.0;
-      return naca_z(m, p, xs) / span;
-    }
-    case Kind::tabulated:
-      return hermite(node_x, node_z, node_dzdx, xs).y / span;
-  }
-  return 0.0;
-}
+}  // namespace
+
+double CamberLine::slope(double x_over_c) const { return source_shape(*this, x_over_c).dydx; }
+
+double CamberLine::z(double x_over_c) const { return source_shape(*this, x_over_c).y / (x2 - x1); }
 
 CamberLine flat_camber() { return CamberLine{}; }
 

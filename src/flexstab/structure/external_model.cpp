@@ -18,12 +18,7 @@ namespace {
 
 using detail::trim;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return detail::number_text(v, 6); }
 
 std::string size_of(const Eigen::MatrixXd& m) { return std::to_string(m.rows()) + " x " + std::to_string(m.cols()); }
 

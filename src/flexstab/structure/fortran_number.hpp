@@ -2,13 +2,15 @@
 // letter dropped, as Fortran's Ew.d does for three-digit exponents and as NASTRAN's bulk
 // data allows: MSC Nastran Quick Reference Guide, "Format of Bulk Data Entries", real
 // numbers "7.0E+3, 7.+3, .7E4, 7000.").
-// Shared by the OP4 and bulk-data readers (structure/ ESIC import); not a public API.
+// Shared by the OP4, bulk-data and external-model readers (structure/ ESIC import); not a
+// public API.
 #pragma once
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace flexstab::structure::detail {
@@ -18,6 +20,15 @@ inline std::string trim(const std::string& s) {
   while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
   while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
   return s.substr(a, b - a);
+}
+
+/// A number as an error message quotes it: `digits` significant digits, as iostream's
+/// default (%g-like) format writes it.
+inline std::string number_text(double v, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
 }
 
 inline std::string upper(std::string s) {

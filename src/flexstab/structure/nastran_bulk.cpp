@@ -21,12 +21,7 @@ using detail::parse_real;
 using detail::trim;
 using detail::upper;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(8);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return detail::number_text(v, 8); }
 
 // ---------------------------------------------------------------------------------------
 // Cards: name and data fields (index 0 = NASTRAN field 2 of the first line; each small- or
