@@ -163,6 +163,54 @@ struct Scratch {
   double vn_alg[kChunk], ve_alg[kChunk];
 };
 
+// The algebra both SIMD passes begin with at one field point: local stretched coordinates
+// (S3) and the in-plane rule, corner offsets and core-regularized distances, the leading-
+// and trailing-edge log arguments (S6), r - sigma along the four streamwise lines (S7, S9,
+// S10) and the side-edge line vortices J = 1/g_LE - 1/g_TE (S10) in the cancellation-free
+// form (g_TE - g_LE = c (g_LE + g_TE) / (r_LE + r_TE), exact). Inlined into each pass.
+struct PointAlgebra {
+  double eta, zeta, sg, zz;               // sg: side of the plane, 0 in it (zeta = 0 then)
+  double dx1, dy1, dx2, dy2, dx3, dx4;    // P - A_k in the plane; dy3 = dy2, dy4 = dy1
+  double r1, r2, r3, r4, h2a, h2b;        // h2: squared distance from the side-edge lines
+  double ql, qt, arg_le, arg_te;
+  double g1, g2, g3, g4, ja, jb;
+};
+
+[[gnu::always_inline]] inline PointAlgebra point_algebra(const PanelFrame& f, double x, double y, double z,
+                                                         double eps4) {
+  PointAlgebra a;
+  const double xi = (x - f.xa) * f.inv_beta;
+  const double gy = y - f.ya, gz = z - f.za;
+  a.eta = gy * f.sy + gz * f.sz;
+  const double zraw = -gy * f.sz + gz * f.sy;
+  // Rounding of zeta itself is ~eps (|gy sz| + |gz sy|); exactly zero for flat panels.
+  const double tol = f.tol_plane + eps4 * (std::fabs(gy * f.sz) + std::fabs(gz * f.sy));
+  a.sg = zraw > tol ? 1.0 : (zraw < -tol ? -1.0 : 0.0);
+  a.zeta = a.sg != 0.0 ? zraw : 0.0;  // projected onto the plane when "in" it
+  a.zz = a.zeta * a.zeta + f.delta2;
+  a.dx1 = xi, a.dy1 = a.eta;
+  a.dx2 = xi - f.d, a.dy2 = a.eta - f.L;
+  a.dx3 = xi - f.d - f.cb;
+  a.dx4 = xi - f.ca;
+  a.r1 = std::sqrt(a.dx1 * a.dx1 + a.dy1 * a.dy1 + a.zz);
+  a.r2 = std::sqrt(a.dx2 * a.dx2 + a.dy2 * a.dy2 + a.zz);
+  a.r3 = std::sqrt(a.dx3 * a.dx3 + a.dy2 * a.dy2 + a.zz);
+  a.r4 = std::sqrt(a.dx4 * a.dx4 + a.dy1 * a.dy1 + a.zz);
+  a.h2a = a.dy1 * a.dy1 + a.zz, a.h2b = a.dy2 * a.dy2 + a.zz;
+  // Leading edge A1 -> A2 and trailing edge A4 -> A3 (swept).
+  const double sl = a.dx1 * f.eLx + a.dy1 * f.eLy;
+  a.ql = a.dx1 * f.eLy - a.dy1 * f.eLx;
+  a.arg_le = edge_log_arg(sl, a.r1, sl - f.lenL, a.r2, a.ql * a.ql + a.zz, f.lenL);
+  const double st = a.dx4 * f.eTx + a.dy1 * f.eTy;
+  a.qt = a.dx4 * f.eTy - a.dy1 * f.eTx;
+  a.arg_te = edge_log_arg(st, a.r4, st - f.lenT, a.r3, a.qt * a.qt + a.zz, f.lenT);
+  a.g1 = r_minus_sigma(a.r1, a.dx1, a.h2a), a.g4 = r_minus_sigma(a.r4, a.dx4, a.h2a);
+  a.g2 = r_minus_sigma(a.r2, a.dx2, a.h2b), a.g3 = r_minus_sigma(a.r3, a.dx3, a.h2b);
+  a.ja = f.ca * (a.g1 + a.g4) / ((a.r1 + a.r4) * a.g1 * a.g4);
+  a.jb = f.cb * (a.g2 + a.g3) / ((a.r2 + a.r3) * a.g2 * a.g3);
+  return a;
+}
+
 // Pass 1 (SIMD): everything that is algebra. Writes the arguments of the transcendental
 // functions and the algebraic parts of the velocity into the scratch.
 void pass_algebra(const PanelFrame& f, const double* px, const double* py, const double* pz,
@@ -170,50 +218,23 @@ void pass_algebra(const PanelFrame& f, const double* px, const double* py, const
   const double eps4 = 4.0 * std::numeric_limits<double>::epsilon();
 #pragma omp simd
   for (std::size_t k = 0; k < n; ++k) {
-    // Local stretched coordinates (S3).
-    const double xi = (px[k] - f.xa) * f.inv_beta;
-    const double gy = py[k] - f.ya, gz = pz[k] - f.za;
-    const double eta = gy * f.sy + gz * f.sz;
-    const double zraw = -gy * f.sz + gz * f.sy;
-    // Rounding of zeta itself is ~eps (|gy sz| + |gz sy|); exactly zero for flat panels.
-    const double tol = f.tol_plane + eps4 * (std::fabs(gy * f.sz) + std::fabs(gz * f.sy));
-    const double sg = zraw > tol ? 1.0 : (zraw < -tol ? -1.0 : 0.0);
-    const double zeta = sg != 0.0 ? zraw : 0.0;  // projected onto the plane when "in" it
-    const double az = std::fabs(zeta), z2 = zeta * zeta, zz = z2 + f.delta2;
-
-    // Corners: in-plane offsets P - A_k and core-regularized distances.
-    const double dx1 = xi, dy1 = eta;
-    const double dx2 = xi - f.d, dy2 = eta - f.L;
-    const double dx3 = xi - f.d - f.cb, dy3 = dy2;
-    const double dx4 = xi - f.ca, dy4 = dy1;
-    const double r1 = std::sqrt(dx1 * dx1 + dy1 * dy1 + zz);
-    const double r2 = std::sqrt(dx2 * dx2 + dy2 * dy2 + zz);
-    const double r3 = std::sqrt(dx3 * dx3 + dy3 * dy3 + zz);
-    const double r4 = std::sqrt(dx4 * dx4 + dy4 * dy4 + zz);
-
-    // Side edges (streamwise, sigma = xi offset): squared distance from their lines.
-    const double h2a = dy1 * dy1 + zz, h2b = dy2 * dy2 + zz;
-    s.arg_a[k] = edge_log_arg(dx1, r1, dx4, r4, h2a, f.ca);
-    s.arg_b[k] = edge_log_arg(dx2, r2, dx3, r3, h2b, f.cb);
-    // Leading edge A1 -> A2 and trailing edge A4 -> A3 (swept).
-    const double sl = dx1 * f.eLx + dy1 * f.eLy, ql = dx1 * f.eLy - dy1 * f.eLx;
-    s.arg_le[k] = edge_log_arg(sl, r1, sl - f.lenL, r2, ql * ql + zz, f.lenL);
-    const double st = dx4 * f.eTx + dy4 * f.eTy, qt = dx4 * f.eTy - dy4 * f.eTx;
-    s.arg_te[k] = edge_log_arg(st, r4, st - f.lenT, r3, qt * qt + zz, f.lenT);
-
-    // r - sigma along the four streamwise lines (S7, S9, S10).
-    const double g1 = r_minus_sigma(r1, dx1, h2a), g4 = r_minus_sigma(r4, dx4, h2a);
-    const double g2 = r_minus_sigma(r2, dx2, h2b), g3 = r_minus_sigma(r3, dx3, h2b);
+    const PointAlgebra a = point_algebra(f, px[k], py[k], pz[k], eps4);
+    const double eta = a.eta, zeta = a.zeta, sg = a.sg, zz = a.zz;
+    const double az = std::fabs(zeta), z2 = zeta * zeta;
+    const double dx1 = a.dx1, dy1 = a.dy1, dx2 = a.dx2, dy2 = a.dy2, dx3 = a.dx3, dy3 = dy2, dx4 = a.dx4,
+                 dy4 = dy1;
+    const double r1 = a.r1, r2 = a.r2, r3 = a.r3, r4 = a.r4, g3 = a.g3, g4 = a.g4;
+    const double ql = a.ql, qt = a.qt;
+    s.arg_a[k] = edge_log_arg(dx1, r1, dx4, r4, a.h2a, f.ca);
+    s.arg_b[k] = edge_log_arg(dx2, r2, dx3, r3, a.h2b, f.cb);
+    s.arg_le[k] = a.arg_le;
+    s.arg_te[k] = a.arg_te;
     // Wake side rays (S7): ln(g4/g3). Exact identity g4 - g3 = (L (dy3 + dy4) - dTE (g3 + g4))
     // / (r3 + r4), dTE = d + cb - ca, so the ratio near 1 (far away) goes through log1p.
     s.wake_diff[k] = (f.L * (dy3 + dy4) - f.dte * (g3 + g4)) / (r3 + r4);
     s.wake_g4[k] = g4;
     s.wake_g3[k] = g3;
-
-    // Side-edge line vortices (S10): J = 1/g_LE - 1/g_TE per unit K', in the cancellation-free
-    // form (g_TE - g_LE = c (g_LE + g_TE) / (r_LE + r_TE), exact).
-    const double ja = f.ca * (g1 + g4) / ((r1 + r4) * g1 * g4);
-    const double jb = f.cb * (g2 + g3) / ((r2 + r3) * g2 * g3);
+    const double ja = a.ja, jb = a.jb;
     s.vn_alg[k] = -eta * ja + (eta - f.L) * jb;
     s.ve_alg[k] = zeta * (ja - jb);
 
@@ -340,53 +361,25 @@ template <bool side, bool wake, bool merge>
   NormalScratch s;
 #pragma omp simd
   for (std::size_t k = 0; k < n; ++k) {
-    // Local stretched coordinates and the in-plane rule, exactly as pass_algebra.
-    const double xi = (px[k] - f.xa) * f.inv_beta;
-    const double gy = py[k] - f.ya, gz = pz[k] - f.za;
-    const double eta = gy * f.sy + gz * f.sz;
-    const double zraw = -gy * f.sz + gz * f.sy;
-    const double tol = f.tol_plane + eps4 * (std::fabs(gy * f.sz) + std::fabs(gz * f.sy));
-    const bool in_plane = !(zraw > tol || zraw < -tol);
-    const double zeta = in_plane ? 0.0 : zraw;
-    const double zz = zeta * zeta + f.delta2;
-
-    const double dx1 = xi, dy1 = eta;
-    const double dx2 = xi - f.d, dy2 = eta - f.L;
-    const double dx3 = xi - f.d - f.cb, dy3 = dy2;
-    const double dx4 = xi - f.ca, dy4 = dy1;
-    const double r1 = std::sqrt(dx1 * dx1 + dy1 * dy1 + zz);
-    const double r2 = std::sqrt(dx2 * dx2 + dy2 * dy2 + zz);
-    const double r3 = std::sqrt(dx3 * dx3 + dy3 * dy3 + zz);
-    const double r4 = std::sqrt(dx4 * dx4 + dy4 * dy4 + zz);
-    const double h2a = dy1 * dy1 + zz, h2b = dy2 * dy2 + zz;
-
-    // (S6) leading and trailing edges.
-    const double sl = dx1 * f.eLx + dy1 * f.eLy, ql = dx1 * f.eLy - dy1 * f.eLx;
-    const double a_le = edge_log_arg(sl, r1, sl - f.lenL, r2, ql * ql + zz, f.lenL);
-    const double st = dx4 * f.eTx + dy4 * f.eTy, qt = dx4 * f.eTy - dy4 * f.eTx;
-    const double a_te = edge_log_arg(st, r4, st - f.lenT, r3, qt * qt + zz, f.lenT);
+    const PointAlgebra a = point_algebra(f, px[k], py[k], pz[k], eps4);
+    const double a_le = a.arg_le, a_te = a.arg_te;
     if constexpr (merge) {
       log1p_parts((a_le - a_te) / (1.0 + a_te), s.u[0][k], s.c[0][k]);
     } else {
       log1p_parts(a_le, s.u[0][k], s.c[0][k]);
       log1p_parts(a_te, s.u[1][k], s.c[1][k]);
     }
-    const double g1 = r_minus_sigma(r1, dx1, h2a), g4 = r_minus_sigma(r4, dx4, h2a);
-    const double g2 = r_minus_sigma(r2, dx2, h2b), g3 = r_minus_sigma(r3, dx3, h2b);
     if constexpr (side) {
-      const double aa = edge_log_arg(dx1, r1, dx4, r4, h2a, f.ca);
-      const double ab = edge_log_arg(dx2, r2, dx3, r3, h2b, f.cb);
+      const double aa = edge_log_arg(a.dx1, a.r1, a.dx4, a.r4, a.h2a, f.ca);
+      const double ab = edge_log_arg(a.dx2, a.r2, a.dx3, a.r3, a.h2b, f.cb);
       log_ratio_parts((ab - aa) / (1.0 + aa), (1.0 + ab) / (1.0 + aa), s.u[2][k], s.c[2][k]);
     }
     if constexpr (wake) {
-      // ln(g4/g3) with g4 - g3 formed without cancellation (pass_algebra).
-      const double wd = (f.L * (dy3 + dy4) - f.dte * (g3 + g4)) / (r3 + r4);
-      log_ratio_parts(wd / g3, g4 / g3, s.u[3][k], s.c[3][k]);
+      // ln(g4/g3) with g4 - g3 formed without cancellation (pass_algebra); dy3 + dy4 = dy2 + dy1.
+      const double wd = (f.L * (a.dy2 + a.dy1) - f.dte * (a.g3 + a.g4)) / (a.r3 + a.r4);
+      log_ratio_parts(wd / a.g3, a.g4 / a.g3, s.u[3][k], s.c[3][k]);
     }
-    // (S10) side-edge line vortices.
-    const double ja = f.ca * (g1 + g4) / ((r1 + r4) * g1 * g4);
-    const double jb = f.cb * (g2 + g3) / ((r2 + r3) * g2 * g3);
-    s.alg[k] = -eta * ja + (eta - f.L) * jb;
+    s.alg[k] = -a.eta * a.ja + (a.eta - f.L) * a.jb;
     s.nn[k] = factor * (-ny[k] * f.sz + nz[k] * f.sy);  // n . n_p, scaled
   }
   // One logarithm per loop (a loop with several is again too large for if-conversion).

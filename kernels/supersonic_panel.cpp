@@ -216,6 +216,12 @@ __attribute__((noinline)) EdgeIntegrals edge_integrals(double X0, double z, doub
 // Along a run, a panel whose leading edge is bit-identical to the previous panel's trailing
 // edge (chordwise neighbours) reuses that edge's integrals; the edge result depends on the
 // edge alone, so the tile is bit-identical whatever the blocking.
+// B^2 = M^2 - 1 of a tile's Mach number; std::domain_error naming the tile unless M > 1.
+inline double supersonic_B2(const char* who, double mach) {
+  if (!(mach > 1.0)) throw std::domain_error(std::string(who) + " needs M > 1, got " + std::to_string(mach));
+  return mach * mach - 1.0;
+}
+
 template <class Run>
 void for_each_chunk_run(Block block, Run&& run) {
   using idx = std::ptrdiff_t;
@@ -263,10 +269,8 @@ inline double edge_offset(const LocalPoint& p, double x_edge, double m, double e
 
 void velocity_tile_supersonic(const Panels& panels, const Points& points, double mach,
                               Block block, VelocityTile out) {
-  if (!(mach > 1.0))
-    throw std::domain_error("velocity_tile_supersonic needs M > 1, got " + std::to_string(mach));
+  const double B2 = supersonic_B2("velocity_tile_supersonic", mach);
   if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
-  const double B2 = mach * mach - 1.0;
   const double B = std::sqrt(B2);
   const double scale = 1.0 / (4.0 * kPi);
   using idx = std::ptrdiff_t;
@@ -347,10 +351,8 @@ __attribute__((noinline)) double edge_normalwash(double X0, double z, double m, 
 
 void normalwash_tile_supersonic(const Panels& panels, const Points& points, const Normals& normals,
                                 double mach, Block block, double* tile, std::size_t ld) {
-  if (!(mach > 1.0))
-    throw std::domain_error("normalwash_tile_supersonic needs M > 1, got " + std::to_string(mach));
+  const double B2 = supersonic_B2("normalwash_tile_supersonic", mach);
   if (block.i1 <= block.i0 || block.j1 <= block.j0) return;
-  const double B2 = mach * mach - 1.0;
   const double B = std::sqrt(B2);
   const double scale = 1.0 / (4.0 * kPi);
   using idx = std::ptrdiff_t;
