@@ -35,22 +35,33 @@ struct RectCase { double mach, aspect, cla, xac; };
 class RectangularWing : public ::testing::TestWithParam<RectCase> {};
 
 // P2: CL_alpha = (4/B)(1 - 1/(2 B A)), x_ac/c = (3BA - 2)/(6BA - 3) for B A >= 1.
+// Constant-pressure panels converge at first order here: measured at 8 x 6A, 16 x 12A,
+// 32 x 24A, 64 x 48A panels per half, the CL_alpha error is +0.37/+0.19/+0.097/+0.049% at
+// M 1.414 A 2, +1.18/+0.60/+0.30/+0.15% at M 2 A 2, +0.36/+0.19/+0.093% at M 1.5 A 3,
+// +1.51/+0.78/+0.39/+0.20% at M 3 A 2 (ratio 0.51 per halving); the Richardson value from
+// 16 x 12A and 32 x 24A is within +0.002..+0.010% and its x_ac within -0.0001 c.
+// Asserted: the error ratio of the two levels below 0.6, the finer level within 0.5%, the
+// extrapolated value within 0.03% and its x_ac within 3e-4 c.
 TEST_P(RectangularWing, LiftSlopeAndAerodynamicCentreConvergeToBonney) {
-  const auto [mach, aspect, cla_exact, xac_exact] = GetParam();
-  double prev = 1e9;
-  // Constant-pressure panels converge at first order (the error halves with each doubling);
-  // the tolerance is met at 16 x 12A panels and must keep shrinking at 32 x 24A.
+  const auto [mach, aspect, cla_table, xac_table] = GetParam();
+  const double B = beta_of(mach), BA = B * aspect;
+  const double cla_exact = 4.0 / B * (1.0 - 1.0 / (2.0 * BA)), xac_exact = (3.0 * BA - 2.0) / (6.0 * BA - 3.0);
+  ASSERT_NEAR(cla_exact, cla_table, 1e-4);  // the parameters as Bonney's table rounds them
+  ASSERT_NEAR(xac_exact, xac_table, 1e-4);
+  double cla[2], xnp[2];
   for (int level : {1, 2}) {
     const int nc = 8 << level, ns = static_cast<int>(std::lround(6 * aspect)) << level;
     const auto s = support::solve(support::rectangular_wing(aspect, nc, ns), mach);
-    const double cla = s.result.derivatives.get("CL", "alpha");
-    const double err = std::abs(cla / cla_exact - 1.0);
-    EXPECT_LT(err, 0.01) << "level " << level << " CL_alpha " << cla;
+    cla[level - 1] = s.result.derivatives.get("CL", "alpha");
     ASSERT_TRUE(s.result.x_np);
-    EXPECT_NEAR(*s.result.x_np, xac_exact, 0.01) << "level " << level;
-    EXPECT_LT(err, prev + 1e-4) << "refinement must not move away from the exact value";
-    prev = err;
+    xnp[level - 1] = *s.result.x_np;
   }
+  const double err1 = cla[0] / cla_exact - 1.0, err2 = cla[1] / cla_exact - 1.0;
+  EXPECT_LT(std::abs(err2), 0.6 * std::abs(err1)) << "first-order convergence: " << err1 << " -> " << err2;
+  EXPECT_LT(std::abs(err2), 0.005) << "CL_alpha " << cla[1];
+  EXPECT_NEAR((2.0 * cla[1] - cla[0]) / cla_exact, 1.0, 3e-4);
+  EXPECT_NEAR(2.0 * xnp[1] - xnp[0], xac_exact, 3e-4);
+  EXPECT_NEAR(xnp[1], xac_exact, 5e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bonney1947, RectangularWing,
@@ -126,7 +137,9 @@ class SubsonicEdgeDelta : public ::testing::TestWithParam<DeltaCase> {};
 // square-root leading-edge singularity is resolved only as the paneling is refined:
 // Richardson-extrapolated (first order) from 20 x 20 and 40 x 40 panels per half. Measured
 // (extrapolated / exact - 1): A 2 M 1.414 -0.19%, A 2 M 2 -0.22%, A 1 M 2 -0.18% (the levels
-// +4.0/+1.9%, +3.2/+1.5%, +4.3/+2.1%). Asserted: 1%, and the finer level nearer.
+// +4.0/+1.9%, +3.2/+1.5%, +4.3/+2.1%). Asserted: the extrapolated value within 0.5% (the
+// measured -0.2% and the margin of the first-order extrapolation's residual), the error ratio
+// of the levels below 0.7 (measured 0.47-0.49).
 TEST_P(SubsonicEdgeDelta, LiftSlopeConvergesToStewartBrown) {
   const auto [aspect, mach] = GetParam();
   const double t = aspect / 4.0, m = beta_of(mach) * t;
@@ -138,7 +151,7 @@ TEST_P(SubsonicEdgeDelta, LiftSlopeConvergesToStewartBrown) {
     cla[level - 1] = s.result.derivatives.get("CL", "alpha");
   }
   const double cla_x = 2.0 * cla[1] - cla[0];
-  EXPECT_NEAR(cla_x / cla_exact, 1.0, 0.01) << "A " << aspect << " M " << mach;
+  EXPECT_NEAR(cla_x / cla_exact, 1.0, 0.005) << "A " << aspect << " M " << mach;
   EXPECT_LT(std::abs(cla[1] / cla_exact - 1.0), 0.7 * std::abs(cla[0] / cla_exact - 1.0));
 }
 
