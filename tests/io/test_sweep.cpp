@@ -1,13 +1,21 @@
 // `flexstab sweep`: an impossible case (Mach 1.0) is recorded as failed while the others
-// complete and the exit status says so; a sweep stopped part way and rerun ends with the
-// same file content as an uninterrupted one; the file holds each case's inputs.
+// complete with the numbers of the same conditions analysed one at a time through the
+// library (pipeline::CasePipeline, 1e-12) and the exit status says so; a sweep stopped part
+// way and rerun ends with the same file content as an uninterrupted one; the file holds each
+// case's inputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "flexstab/config/case_input.hpp"
+#include "flexstab/core/units.hpp"
+#include "flexstab/geometry/panel_set.hpp"
 #include "flexstab/io/sweep_file.hpp"
+#include "flexstab/pipeline/case_pipeline.hpp"
 
 namespace fs = std::filesystem;
 
@@ -37,11 +45,32 @@ TEST(Sweep, FailedCaseIsRecordedAndTheOthersComplete) {
   EXPECT_EQ(run("sweep " + yaml.string(), dir / "log.txt"), 4);  // 4: some cases failed
   const auto cases = flexstab::io::read_cases((dir / "s.h5").string());
   ASSERT_EQ(cases.size(), 12u);  // 3 Mach x 2 alpha x 2 elevator
+  // The same conditions one at a time: the case's pipeline, rigid analysis at each state.
+  const auto input = flexstab::config::read_case(yaml.string());
+  flexstab::pipeline::CasePipeline single(input);
   int ok = 0, failed = 0;
   for (const auto& c : cases) {
     if (c["status"] == "ok") {
       ++ok;
-      EXPECT_TRUE(std::isfinite(c["coefficients"]["CL"].get<double>()));
+      const auto& rigid = *single.mach_stage(c["mach"].get<double>()).rigid;
+      flexstab::analysis::FlightCondition fc;
+      fc.alpha = c["alpha_deg"].get<double>() * flexstab::core::kRadPerDeg;
+      fc.delta.assign(rigid.panels().control_names.size(), 0.0);
+      const auto names = c["control_names"].get<std::vector<std::string>>();
+      const auto deg = c["control_deflection_deg"].get<std::vector<double>>();
+      ASSERT_EQ(names.size(), deg.size());
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        const auto& all = rigid.panels().control_names;
+        const auto at = std::find(all.begin(), all.end(), names[k]);
+        ASSERT_NE(at, all.end()) << names[k];
+        fc.delta[static_cast<std::size_t>(at - all.begin())] = deg[k] * flexstab::core::kRadPerDeg;
+      }
+      const auto one = rigid.analyse(fc).coefficients;
+      const auto& got = c["coefficients"];
+      for (const auto& [name, value] : {std::pair{"CL", one.CL}, {"CD", one.CD}, {"Cm", one.Cm}, {"CY", one.CY},
+                                        {"Cl", one.Cl}, {"Cn", one.Cn}})
+        EXPECT_NEAR(got[name].get<double>(), value, 1e-12 * (1.0 + std::abs(one.CL)))
+            << c["name"] << " " << name;
     } else {
       ++failed;
       EXPECT_EQ(c["mach"].get<double>(), 1.0);
@@ -58,13 +87,13 @@ TEST(Sweep, StoppedSweepResumesToTheUninterruptedResult) {
   fs::remove_all(dir);
   const auto whole = write_case(dir / "whole", "s.h5");
   const auto parts = write_case(dir / "parts", "s.h5");
-  run("sweep " + whole.string(), dir / "whole.txt");
+  EXPECT_EQ(run("sweep " + whole.string(), dir / "whole.txt"), 4);  // the Mach 1.0 cases fail
   // Stopped after the first Mach number, as a killed job would be (the file is replaced
   // atomically after each round, so a kill leaves the last complete file).
   EXPECT_EQ(run("sweep " + parts.string() + " --max-rounds 1", dir / "p1.txt"), 0);
   EXPECT_EQ(flexstab::io::read_cases((dir / "parts" / "s.h5").string()).size(), 4u);
   EXPECT_FALSE(fs::exists(dir / "parts" / "s.h5.tmp"));
-  run("sweep " + parts.string(), dir / "p2.txt");
+  EXPECT_EQ(run("sweep " + parts.string(), dir / "p2.txt"), 4);
   std::ifstream log(dir / "p2.txt");
   const std::string text((std::istreambuf_iterator<char>(log)), {});
   EXPECT_NE(text.find("4 already in"), std::string::npos) << text;
@@ -90,7 +119,7 @@ TEST(Sweep, TwoRanksWriteTheSameCasesAsOne) {
   fs::remove_all(dir);
   const auto one = write_case(dir / "one", "s.h5");
   const auto two = write_case(dir / "two", "s.h5");
-  run("sweep " + one.string(), dir / "one.txt");
+  EXPECT_EQ(run("sweep " + one.string(), dir / "one.txt"), 4);
   // A fresh launcher for the 2-rank run: the test process itself is an MPI singleton, so
   // the child gets an environment without this process's OpenMPI variables.
   const std::string cmd =
@@ -98,7 +127,8 @@ TEST(Sweep, TwoRanksWriteTheSameCasesAsOne) {
       "cut -d= -f1 | sed 's/^/-u /') " +
       std::string(mpiexec) + " -n 2 --oversubscribe " + exe + " sweep " + two.string() + " > " +
       (dir / "two.txt").string() + " 2>&1";
-  std::system(cmd.c_str());
+  const int rc2 = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc2), 4);
   std::ifstream log(dir / "two.txt");
   const std::string text((std::istreambuf_iterator<char>(log)), {});
   ASSERT_NE(text.find("on 2 rank(s)"), std::string::npos) << text;

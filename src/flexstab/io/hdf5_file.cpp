@@ -87,6 +87,53 @@ std::string H5Group::string_attribute(const std::string& name) const {
   return v;
 }
 
+namespace {
+// The element count of a 1-D dataset, its handle open (closed by the caller).
+hsize_t open_vector(hid_t loc, const std::string& name, hid_t& set) {
+  set = check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name);
+  const hid_t space = H5Dget_space(set);
+  hsize_t n = 0;
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank == 1) H5Sget_simple_extent_dims(space, &n, nullptr);
+  H5Sclose(space);
+  if (rank != 1) {
+    H5Dclose(set);
+    throw std::runtime_error("HDF5: dataset " + name + " is not one-dimensional");
+  }
+  return n;
+}
+}  // namespace
+
+std::vector<double> H5Group::read_doubles(const std::string& name) const {
+  hid_t set = -1;
+  std::vector<double> v(open_vector(id_, name, set));
+  const herr_t st = v.empty() ? 0 : H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(set);
+  check(st, "read dataset " + name + " as doubles", 0);
+  return v;
+}
+
+std::vector<std::string> H5Group::read_strings(const std::string& name) const {
+  hid_t set = -1;
+  const hsize_t n = open_vector(id_, name, set);
+  std::vector<char*> p(n, nullptr);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  const herr_t st = n == 0 ? 0 : H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data());
+  std::vector<std::string> out;
+  if (st >= 0)
+    for (char* c : p) out.emplace_back(c ? c : "");
+  if (st >= 0 && n > 0) {
+    const hid_t space = H5Dget_space(set);
+    H5Dvlen_reclaim(type, space, H5P_DEFAULT, p.data());
+    H5Sclose(space);
+  }
+  H5Tclose(type);
+  H5Dclose(set);
+  check(st, "read dataset " + name + " as strings", 0);
+  return out;
+}
+
 H5Group H5Group::group(const std::string& name) {
   hid_t g;
   if (H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0)

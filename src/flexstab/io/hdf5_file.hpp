@@ -30,6 +30,10 @@ class H5Group {
   bool has(const std::string& name) const;             ///< a link of that name exists
   std::vector<std::string> children() const;           ///< names of the links in this group
   std::string string_attribute(const std::string& name) const;  ///< "" when absent
+  /// A 1-D dataset of doubles or of variable-length strings, as write() and write_strings()
+  /// wrote it; std::runtime_error naming it when absent or of another type.
+  std::vector<double> read_doubles(const std::string& name) const;
+  std::vector<std::string> read_strings(const std::string& name) const;
 
  protected:
   explicit H5Group(long long id) : id_(id) {}

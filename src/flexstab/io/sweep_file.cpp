@@ -134,6 +134,8 @@ std::vector<nlohmann::json> read_cases(const std::string& path) {
       H5Sclose(s);
       H5Dclose(d);
       r["derivatives"] = v;
+      r["control_names"] = g.read_strings("control_names");
+      r["control_deflection_deg"] = g.read_doubles("control_deflection_deg");
       if (g.has("sdss")) r["sdss"] = nlohmann::json::parse(g.group("sdss").string_attribute("json"));
     } else {
       r["error"] = g.string_attribute("error");
