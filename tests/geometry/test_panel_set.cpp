@@ -104,6 +104,27 @@ TEST(PanelSet, ControlPanelsLieAftOfTheHinge) {
   }
 }
 
+// The hinge is a panel edge whatever the chordwise paneling: the deflected panels cover
+// exactly the control's chord (30% here), so C_m_delta does not jump with Nchord/Cspace.
+TEST(PanelSet, DeflectedChordIsTheControlsChordForAnyChordwisePaneling) {
+  for (double cspace : {0.0, 1.0, 2.0}) {
+    for (int nchord = 2; nchord <= 13; ++nchord) {
+      auto g = support::rectangular_wing(4.0, nchord, 4, cspace);
+      config::AvlControl c;
+      c.name = "flap";
+      c.gain = 1.0;
+      c.xhinge = 0.7;
+      c.sgn_dup = 1.0;
+      for (auto& sec : g.surfaces[0].sections) sec.controls.push_back(c);
+      const auto ps = geometry::build_panels(g);
+      double deflected = 0.0, total = 0.0;
+      for (const auto& l : ps.controls[0]) deflected += ps.area[l.panel];
+      for (double a : ps.area) total += a;
+      EXPECT_NEAR(deflected / total, 0.3, 1e-12) << "Nchord " << nchord << " Cspace " << cspace;
+    }
+  }
+}
+
 TEST(PanelSet, CoincidentSectionsAreAnInputError) {
   auto g = support::header(1, 1, 1);
   config::AvlSurface s;

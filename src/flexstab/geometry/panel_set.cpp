@@ -240,8 +240,23 @@ void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, in
       // chordwise neighbours share their edge bit for bit and the supersonic kernel can
       // reuse its edge integrals.
       Vec pa = ea, pb = eb;
+      // A control's hinge is a panel edge: the chordwise node nearest each hinge line moves
+      // onto it, so that the deflected chord is the control's chord exactly and does not
+      // jump with Nchord and Cspace (AVL instead deflects the panels whose control point lies
+      // aft of the hinge, which makes the flap chord, and so C_m_delta, depend on where the
+      // control points fall: +-6% on the T-tail reference deck between refinements).
+      std::vector<double> sn = cnodes;
+      for (std::size_t q = 0; q < ctl.size(); ++q) {
+        const double xh = ctl[q].second.xhinge + tm * (ctlB[q].xhinge - ctl[q].second.xhinge);
+        const double edge = std::abs(xh);
+        if (!(edge > 0.0 && edge < 1.0) || nchord < 2) continue;
+        int k = 1;
+        for (int m = 2; m < nchord; ++m)
+          if (std::abs(sn[m] - edge) < std::abs(sn[k] - edge)) k = m;
+        if (edge > sn[k - 1] && edge < sn[k + 1]) sn[k] = edge;
+      }
       for (int i = 0; i < nchord; ++i) {
-        const double s0 = cnodes[i], s1 = cnodes[i + 1];
+        const double s0 = sn[i], s1 = sn[i + 1];
         const double xc = s0 + opt.cp_chord_fraction * (s1 - s0);  // CP chord fraction
         const double slope = wA * A.camber.slope(xc) + wB * B.camber.slope(xc);
         const double theta = ainc - std::atan(slope);
