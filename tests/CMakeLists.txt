@@ -5,6 +5,19 @@ include(GoogleTest)
 # One executable per test file, with a GoogleTest main inside an MPI session (every
 # AicSystem is a BLACS grid, one process being a 1 x 1 grid). RANKS lists the rank counts
 # to run it with: 1 runs it directly (name NAME), 2 under mpiexec (name NAME_np2).
+# The independent reference scripts (tests/reference/*.py, numpy from Debian's python3-numpy
+# for /usr/bin/python3) run as ctest fixtures and write JSON here; the C++ tests that
+# compare with them read it (FLEXSTAB_REFERENCE_DIR) and require the fixture.
+set(FLEXSTAB_REFERENCE_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy for tests/reference")
+set(FLEXSTAB_REFERENCE_DIR ${CMAKE_BINARY_DIR}/reference)
+file(MAKE_DIRECTORY ${FLEXSTAB_REFERENCE_DIR})
+function(flexstab_add_reference name script)
+  add_test(NAME reference_${name}
+           COMMAND ${FLEXSTAB_REFERENCE_PYTHON} ${PROJECT_SOURCE_DIR}/tests/reference/${script}
+                   --json ${FLEXSTAB_REFERENCE_DIR}/${name}.json)
+  set_tests_properties(reference_${name} PROPERTIES FIXTURES_SETUP reference_${name})
+endfunction()
+
 function(flexstab_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;RANKS" ${ARGN})
   if(NOT T_RANKS)
@@ -13,7 +26,7 @@ function(flexstab_add_test name)
   add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/mpi_gtest_main.cpp)
   target_link_libraries(${name} PRIVATE flexstab_lib GTest::gtest)
   target_compile_definitions(${name} PRIVATE FLEXSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  set(env "FLEXSTAB_MPIEXEC=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1;FLEXSTAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};FLEXSTAB_EXE=$<TARGET_FILE:flexstab>")
+  set(env "FLEXSTAB_MPIEXEC=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1;FLEXSTAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};FLEXSTAB_EXE=$<TARGET_FILE:flexstab>;FLEXSTAB_REFERENCE_DIR=${FLEXSTAB_REFERENCE_DIR}")
   foreach(r ${T_RANKS})
     if(r EQUAL 1)
       add_test(NAME ${name} COMMAND ${name})

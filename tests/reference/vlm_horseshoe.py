@@ -1,7 +1,11 @@
-# Independent check, not part of the build: a classical horseshoe vortex lattice
-# (1/4-3/4 rule, Falkner 1943; Bertin & Cummings ch. 7), written separately from flexstab to
-# cross-check the lifting-surface values quoted in tests/validation/test_subsonic_wings.cpp.
-# Run: python3 tests/reference/vlm_horseshoe.py (needs numpy).
+# Independent check: a classical horseshoe vortex lattice (1/4-3/4 rule, Falkner 1943;
+# Bertin & Cummings ch. 7), written separately from flexstab (numpy only, no flexstab code).
+# ctest runs it first (fixture reference_vlm_horseshoe, tests/validation/CMakeLists.txt) with
+#   /usr/bin/python3 tests/reference/vlm_horseshoe.py --json OUT.json
+# and tests/validation/test_subsonic_wings.cpp reads OUT.json: the roll damping of elliptic
+# wings, first-order Richardson-extrapolated from 4 x 24 and 8 x 48 lattices. Without
+# --json it prints the values (and the rectangular-wing lift slopes) instead.
+import json
 import numpy as np, sys
 # Classical horseshoe vortex lattice (1/4-3/4 rule), planar, incompressible, rectangular wing chord 1.
 def seg(P, A, B):
@@ -30,8 +34,10 @@ def vlm(A, nc, ns):
     G=np.linalg.solve(Am,-np.ones(len(P))*1.0)  # alpha=1 rad, V=1
     dy=(HB[:,1]-HA[:,1])
     L=np.sum(G*dy); return 2*L/A
-for A in [4,6,10]:
-    print(A,[round(vlm(A,nc,ns),4) for nc,ns in [(4,20),(8,40),(8,80)]])
+json_out = sys.argv[2] if len(sys.argv) > 2 and sys.argv[1] == "--json" else None
+if json_out is None:
+    for A in [4,6,10]:
+        print(A,[round(vlm(A,nc,ns),4) for nc,ns in [(4,20),(8,40),(8,80)]])
 def vlm_ell_roll(A, nc, ns):
     b=A; c0=4*b/(np.pi*A); th=np.linspace(0,np.pi,ns+1); y=-0.5*b*np.cos(th)
     P=[];HA=[];HB=[];
@@ -48,5 +54,13 @@ def vlm_ell_roll(A, nc, ns):
     Lroll=-np.sum(G*dy*mid)  # lift*y ; rolling moment (right wing down positive) = -sum L y
     S=np.pi*b*c0/4
     return (Lroll*2/(S*b))/0.01
+rolls = []
 for A in [4,6,10]:
-    print('ellroll',A,[round(vlm_ell_roll(A,nc,ns),4) for nc,ns in [(4,24),(8,48)]], -np.pi*A/(4*(A+4)))
+    coarse, fine = vlm_ell_roll(A, 4, 24), vlm_ell_roll(A, 8, 48)
+    rolls.append({"aspect": A, "Cl_p_4x24": coarse, "Cl_p_8x48": fine, "Cl_p_extrapolated": 2 * fine - coarse,
+                  "Cl_p_lifting_line": -np.pi * A / (4 * (A + 4))})
+    if json_out is None:
+        print('ellroll', A, [round(coarse, 4), round(fine, 4)], -np.pi*A/(4*(A+4)))
+if json_out is not None:
+    with open(json_out, "w") as f:
+        json.dump({"source": "tests/reference/vlm_horseshoe.py", "elliptic_roll_damping": rolls}, f, indent=1)

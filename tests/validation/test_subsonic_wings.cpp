@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "flexstab/aero/forces.hpp"
@@ -92,20 +95,31 @@ TEST(PrandtlGlauert, CompressibleWingEqualsStretchedIncompressibleWing) {
   EXPECT_NEAR(s.result.derivatives.get("CL", "alpha") * B / t.result.derivatives.get("CL", "alpha"), 1.0, 1e-10);
 }
 
-struct Roll { double aspect, clp; };
-class EllipticRollDamping : public ::testing::TestWithParam<Roll> {};
+class EllipticRollDamping : public ::testing::TestWithParam<double> {};
 
-// S5: lifting line C_l_p = -pi A / (4 (A + 4)); lifting surface smaller in magnitude, the
-// more so the lower the aspect ratio. An independent horseshoe vortex lattice
-// (tests/reference/vlm_horseshoe.py) gives ratios 0.83-0.84 at A = 4, 0.88-0.89 at A = 6 and
-// 0.94-0.95 at A = 10, so the bounds are 0.80, 0.85 and 0.92.
-TEST_P(EllipticRollDamping, RollDampingJustBelowLiftingLine) {
-  const auto [aspect, clp_ll] = GetParam();
-  const auto s = support::solve(support::elliptic_wing(aspect, 6, 24), 0.0);
-  const double clp = s.result.derivatives.get("Cl", "p");
-  EXPECT_LT(clp / clp_ll, 1.0);
-  EXPECT_GT(clp / clp_ll, aspect >= 10 ? 0.92 : aspect >= 6 ? 0.85 : 0.80);
+// S5: roll damping of elliptic wings against an independent lifting-surface value: the
+// horseshoe vortex lattice of tests/reference/vlm_horseshoe.py (run by ctest before this
+// test, fixture reference_vlm_horseshoe), Richardson-extrapolated from 4 x 24 and 8 x 48.
+// flexstab extrapolated from 6 x 24 and 12 x 48. Measured (flexstab / VLM - 1): A 4 -0.2%,
+// A 6 -0.2%, A 10 -0.3%; asserted within 1.5%. Both lie below lifting line's
+// -pi A / (4 (A + 4)) in magnitude (0.81, 0.87, 0.92 of it).
+TEST_P(EllipticRollDamping, RollDampingEqualsAnIndependentVortexLattice) {
+  const double aspect = GetParam();
+  const char* dir = std::getenv("FLEXSTAB_REFERENCE_DIR");
+  if (!dir) GTEST_SKIP() << "FLEXSTAB_REFERENCE_DIR not set (run through ctest)";
+  std::ifstream in(std::string(dir) + "/vlm_horseshoe.json");
+  ASSERT_TRUE(in) << "run the reference_vlm_horseshoe test first (ctest does)";
+  const auto ref = nlohmann::json::parse(in);
+  double vlm = 0, lifting_line = 0;
+  for (const auto& r : ref["elliptic_roll_damping"])
+    if (r["aspect"].get<double>() == aspect)
+      vlm = r["Cl_p_extrapolated"].get<double>(), lifting_line = r["Cl_p_lifting_line"].get<double>();
+  ASSERT_LT(vlm, 0.0) << "aspect " << aspect << " not in the reference file";
+  const double coarse = support::solve(support::elliptic_wing(aspect, 6, 24), 0.0).result.derivatives.get("Cl", "p");
+  const double fine = support::solve(support::elliptic_wing(aspect, 12, 48), 0.0).result.derivatives.get("Cl", "p");
+  const double clp = 2.0 * fine - coarse;
+  EXPECT_NEAR(clp / vlm, 1.0, 0.015) << "flexstab " << clp << ", vortex lattice " << vlm;
+  EXPECT_LT(clp / lifting_line, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(LiftingLine, EllipticRollDamping,
-                         ::testing::Values(Roll{4, -0.3927}, Roll{6, -0.4712}, Roll{10, -0.5610}));
+INSTANTIATE_TEST_SUITE_P(VortexLattice, EllipticRollDamping, ::testing::Values(4.0, 6.0, 10.0));
