@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 #include <numbers>
 
@@ -208,4 +212,42 @@ TEST(StaticElastic, ProfileDragIsEvaluatedOnTheElasticPressures) {
   EXPECT_NEAR(c.CDv, hand, 1e-12);
   EXPECT_NEAR(c.CD, c.CDi + hand, 1e-12);
   EXPECT_GT(c.CDv - w->rigid->coefficients(fc).CDv, 1e-4);
+}
+
+// Against an independent code: q_D of the cantilever from Prandtl's lifting line with the
+// same torsion beam (tests/reference/divergence_lifting_line.py, run by ctest first, fixture
+// reference_divergence_lifting_line). flexstab's q_D converges in the chordwise paneling
+// (the a.c. of constant-pressure panels lies O(c / Nchord) aft): Aitken-extrapolated from
+// Nchord 8, 16, 32 (2l strips per half). Measured (flexstab / lifting line - 1): semi-span
+// 4 c -5.1%, 8 c -2.0%, 16 c -0.5%: the lifting surface's own finite-span effects, which
+// lifting line lacks, shrinking as the span grows. Asserted: 8 c within 3% and 16 c within
+// 1.5% (two-sided), and the 16 c difference smaller than the 8 c one.
+TEST(StaticElastic, DivergenceEqualsLiftingLineAtLargeAspectRatio) {
+  const char* dir = std::getenv("FLEXSTAB_REFERENCE_DIR");
+  if (!dir) GTEST_SKIP() << "FLEXSTAB_REFERENCE_DIR not set (run through ctest)";
+  std::ifstream in(std::string(dir) + "/divergence_lifting_line.json");
+  ASSERT_TRUE(in) << "run the reference_divergence_lifting_line test first (ctest does)";
+  const auto ref = nlohmann::json::parse(in);
+  std::map<double, double> diff;
+  for (double l : {8.0, 16.0}) {
+    double ll = 0;
+    for (const auto& r : ref["divergence"])
+      if (r["semi_span_m"].get<double>() == l) ll = r["q_D_Pa"].get<double>();
+    ASSERT_GT(ll, 0.0) << "semi-span " << l;
+    double q[3];
+    for (int k = 0; k < 3; ++k) {
+      const int n = static_cast<int>(2 * l);
+      const auto w = elastic_wing(l, n, n, 8 << k);
+      q[k] = analysis::divergence_pressure(*w->ops, structure::fixed_free_flexibility(w->assembled, w->root));
+    }
+    const double d1 = q[1] - q[0], d2 = q[2] - q[1];
+    ASSERT_LT(d2 / d1, 0.8) << "not converging: " << q[0] << " " << q[1] << " " << q[2];
+    const double aitken = q[2] - d2 * d2 / (d2 - d1);
+    diff[l] = aitken / ll - 1.0;
+    std::printf("semi-span %2.0f c: q_D %.1f %.1f %.1f -> %.1f Pa, lifting line %.1f Pa (%+.2f%%)\n", l, q[0], q[1],
+                q[2], aitken, ll, 100 * diff[l]);
+  }
+  EXPECT_NEAR(diff[8.0], 0.0, 0.03);
+  EXPECT_NEAR(diff[16.0], 0.0, 0.015);
+  EXPECT_LT(std::abs(diff[16.0]), std::abs(diff[8.0]));
 }
