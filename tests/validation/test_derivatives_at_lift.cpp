@@ -7,8 +7,9 @@
 // run as `avl < deck.run`; version, paneling and settings in its README; LTRFORCE on, the
 // vortex core inactive within one component). AVL's values are converged to < 0.1% for
 // these two planar wings (README). flexstab's values are Richardson-extrapolated (first
-// order) from the deck's paneling refined by 1/4 and 1/2; tolerance 5% (the issue's), with
-// an absolute floor of 0.002 for quantities that are near zero.
+// order) from the deck's paneling refined by 1/4 and 1/2; tolerance 2% (CL_alpha 1%: measured
+// -0.23% straight, -0.11 to -0.16% swept), with an absolute floor of 0.002 for quantities
+// that are near zero; the exceptions are named at their test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,7 +69,7 @@ void compare(const std::string& deck, const std::string& stem, double refine,
     const auto avl = support::read_avl_reference_st(stem + "_a" + std::to_string(static_cast<int>(alphas[k])) + ".st");
     const double cl_avl = avl.totals.at("CLtot"), cl = ours[k].coefficients.CL;
     for (const auto& [name, out, in, per_cl] : map) {
-      const double rel = tolerance.count(name) ? tolerance.at(name) : 0.05;
+      const double rel = tolerance.count(name) ? tolerance.at(name) : (std::string(name) == "CLa" ? 0.01 : 0.02);
       // CL-proportional derivatives compared per unit CL (the two codes' CL differ by ~0.2%).
       const double a = avl.derivatives.at(name) / (per_cl ? cl_avl : 1.0);
       const double f = ours[k].derivatives.get(out, in) / (per_cl ? cl : 1.0);
@@ -90,7 +91,7 @@ TEST(DerivativesAtLift, StraightWingAgreesWithAvl) { compare("rect_a10.avl", "re
 // "Forces", measured decomposition). The bound parts agree: AVL with its trailing-leg
 // forces off gives CY_p/CL 0.373 at alpha 4, flexstab's bound sheets alone 0.375. So CY_p
 // and CY_r are held within 15% of AVL (measured +11%: 0.519 against 0.467) and Cn_p within
-// 7% (measured -5%); everything else within 5%.
+// 7% (measured -5%); everything else within 2%.
 TEST(DerivativesAtLift, SweptTaperedWingAgreesWithAvl) {
   compare("swept_a8.avl", "swept_a8", 0.25, {{"CYp", 0.15}, {"CYr", 0.15}, {"Cnp", 0.07}});
 }
