@@ -9,8 +9,9 @@
 // reproduces to 3-4 digits).
 //
 // Independent solution: tests/reference/aircraft_modes.py builds both matrices from the
-// book's C_X/C_Z coefficients and printed closed forms (not from this code) and prints,
-// with numpy 1.24:
+// book's C_X/C_Z coefficients and printed closed forms (not from this code); ctest runs it
+// first (fixture reference_aircraft_modes) and the tests below read its JSON. With numpy
+// 1.24 it gives:
 //   short period  -0.371662 +/- 0.886879i  omega_n 0.961606  zeta 0.386501
 //   phugoid       -0.003289 +/- 0.067208i  omega_n 0.067289  zeta 0.048882
 //   Dutch roll    -0.033052 +/- 0.946785i  omega_n 0.947362  zeta 0.034889,
@@ -21,6 +22,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "flexstab/analysis/dynamic_stability.hpp"
@@ -30,6 +34,14 @@ using namespace flexstab;
 using namespace flexstab::analysis;
 
 namespace {
+
+/// The independent script's roots (tests/reference/aircraft_modes.py, via ctest).
+nlohmann::json script_modes() {
+  const char* dir = std::getenv("FLEXSTAB_REFERENCE_DIR");
+  if (!dir) return nullptr;
+  std::ifstream in(std::string(dir) + "/aircraft_modes.json");
+  return in ? nlohmann::json::parse(in) : nlohmann::json(nullptr);
+}
 
 /// The Etkin & Reid 747 set, converted from C_X, C_Z to the C_L, C_D form this code takes:
 /// C_L = -C_Z, C_Lalpha = -C_Zalpha - C_D, C_Dalpha = C_L - C_Xalpha, C_L_u = -C_Zu,
@@ -151,10 +163,14 @@ TEST(DynamicStability, Boeing747LongitudinalRootsMatchTheBook) {
   EXPECT_NEAR(*ph.zeta / (-ph_book.real() / std::abs(ph_book)), 1.0, 0.01);
   // The independent script (same model, other algebra): to 1e-3 (C_L = 0.654 here against
   // the script's C_W0 = W / (q S) = 0.65407).
-  EXPECT_NEAR(sp.root.real(), -0.371662, 1e-3 * 0.371662);
-  EXPECT_NEAR(sp.root.imag(), 0.886879, 1e-3 * 0.886879);
-  EXPECT_NEAR(ph.root.real(), -0.003289, 1e-3 * 0.003289 + 2e-6);
-  EXPECT_NEAR(ph.root.imag(), 0.067208, 1e-3 * 0.067208);
+  const auto ref = script_modes();
+  ASSERT_FALSE(ref.is_null()) << "tests/reference/aircraft_modes.py's JSON (run through ctest)";
+  const auto& rsp = ref["longitudinal"]["short_period"];
+  const auto& rph = ref["longitudinal"]["phugoid"];
+  EXPECT_NEAR(sp.root.real(), rsp["re"].get<double>(), 1e-3 * 0.371662);
+  EXPECT_NEAR(sp.root.imag(), rsp["im"].get<double>(), 1e-3 * 0.886879);
+  EXPECT_NEAR(ph.root.real(), rph["re"].get<double>(), 1e-3 * 0.003289 + 2e-6);
+  EXPECT_NEAR(ph.root.imag(), rph["im"].get<double>(), 1e-3 * 0.067208);
   // The plant matrix against the book's printed rows (ft units there; u, w and lengths
   // convert by 0.3048 in the M row): -0.006868, 0.01395; -0.09055, -0.3151;
   // M_u 0.0001187/ft, M_w -0.001026/ft, M_q -0.4285.
@@ -188,16 +204,19 @@ TEST(DynamicStability, Boeing747LateralRootsAndNames) {
   EXPECT_EQ(ax.modes[1].name, "roll");
   EXPECT_EQ(ax.modes[2].name, "spiral");
   const auto& dr = ax.modes[0];
-  EXPECT_NEAR(dr.root.real(), -0.033052, 1e-4 * 0.033052);
-  EXPECT_NEAR(dr.root.imag(), 0.946785, 1e-4);
-  EXPECT_NEAR(*dr.omega_n / 0.947362, 1.0, 1e-4);
-  EXPECT_NEAR(*dr.zeta / 0.034889, 1.0, 1e-3);
-  EXPECT_NEAR(ax.modes[1].root.real(), -0.563078, 1e-4 * 0.563078);
-  EXPECT_NEAR(ax.modes[2].root.real(), -0.007277, 1e-3 * 0.007277);
+  const auto ref = script_modes();
+  ASSERT_FALSE(ref.is_null()) << "tests/reference/aircraft_modes.py's JSON (run through ctest)";
+  const auto& rdr = ref["lateral"]["dutch_roll"];
+  EXPECT_NEAR(dr.root.real(), rdr["re"].get<double>(), 1e-4 * 0.033052);
+  EXPECT_NEAR(dr.root.imag(), rdr["im"].get<double>(), 1e-4);
+  EXPECT_NEAR(*dr.omega_n / rdr["omega_n"].get<double>(), 1.0, 1e-4);
+  EXPECT_NEAR(*dr.zeta / rdr["zeta"].get<double>(), 1.0, 1e-3);
+  EXPECT_NEAR(ax.modes[1].root.real(), ref["lateral"]["roll"]["re"].get<double>(), 1e-4 * 0.563078);
+  EXPECT_NEAR(ax.modes[2].root.real(), ref["lateral"]["spiral"]["re"].get<double>(), 1e-3 * 0.007277);
   // Dutch-roll coupling relative to beta: |phi/beta| and its phase.
   EXPECT_EQ(dr.reference_state, "beta");
-  EXPECT_NEAR(coupling(dr, "phi"), 3.06008, 1e-3 * 3.06008);
-  EXPECT_NEAR(coupling(dr, "phi", true), 28.076, 0.05);
+  EXPECT_NEAR(coupling(dr, "phi"), rdr["phi_over_beta"].get<double>(), 1e-3 * 3.06008);
+  EXPECT_NEAR(coupling(dr, "phi", true), rdr["phi_over_beta_phase_deg"].get<double>(), 0.05);
   EXPECT_NEAR(*ax.modes[1].time_half_or_double, std::log(2.0) / 0.563078, 1e-3);
 }
 

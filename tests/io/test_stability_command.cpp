@@ -2,7 +2,8 @@
 // the roots Etkin & Reid print (Dynamics of Flight, 3rd ed., sec. 6.2: short period
 // -0.3719 +/- 0.8875i, phugoid -0.003289 +/- 0.06723i; 1% on omega_n and zeta, the book's
 // rounding) and the lateral roots of the independent script tests/reference/aircraft_modes.py
-// (Dutch roll -0.033052 +/- 0.946785i, roll -0.563078, spiral -0.007277). Bad input exits
+// (run by ctest first, fixture reference_aircraft_modes; Dutch roll -0.033052 +/- 0.946785i,
+// roll -0.563078, spiral -0.007277). Bad input exits
 // with status 2 and a message naming the file, the line and the field; the same set in
 // ft-slug units gives the same roots.
 #include <gtest/gtest.h>
@@ -59,10 +60,18 @@ void check_747(const nlohmann::json& j) {
   EXPECT_NEAR(ph["omega_n"].get<double>() / std::abs(ph_book), 1.0, 0.01);
   EXPECT_NEAR(ph["zeta"].get<double>() / (-ph_book.real() / std::abs(ph_book)), 1.0, 0.01);
   const auto dr = mode(j["lateral"], "Dutch roll");
-  EXPECT_NEAR(dr["root"]["re"].get<double>(), -0.033052, 1e-3 * 0.033052);
-  EXPECT_NEAR(dr["root"]["im"].get<double>(), 0.946785, 1e-3);
-  EXPECT_NEAR(mode(j["lateral"], "roll")["root"]["re"].get<double>(), -0.563078, 1e-3 * 0.563078);
-  EXPECT_NEAR(mode(j["lateral"], "spiral")["root"]["re"].get<double>(), -0.007277, 2e-3 * 0.007277);
+  // The independent script's lateral roots (tests/reference/aircraft_modes.py, via ctest).
+  const char* dir = std::getenv("FLEXSTAB_REFERENCE_DIR");
+  ASSERT_NE(dir, nullptr) << "FLEXSTAB_REFERENCE_DIR not set (run through ctest)";
+  std::ifstream in(std::string(dir) + "/aircraft_modes.json");
+  ASSERT_TRUE(in) << "run the reference_aircraft_modes test first (ctest does)";
+  const auto ref = nlohmann::json::parse(in)["lateral"];
+  EXPECT_NEAR(dr["root"]["re"].get<double>(), ref["dutch_roll"]["re"].get<double>(), 1e-3 * 0.033052);
+  EXPECT_NEAR(dr["root"]["im"].get<double>(), ref["dutch_roll"]["im"].get<double>(), 1e-3);
+  EXPECT_NEAR(mode(j["lateral"], "roll")["root"]["re"].get<double>(), ref["roll"]["re"].get<double>(),
+              1e-3 * 0.563078);
+  EXPECT_NEAR(mode(j["lateral"], "spiral")["root"]["re"].get<double>(), ref["spiral"]["re"].get<double>(),
+              2e-3 * 0.007277);
   EXPECT_EQ(j["longitudinal"]["roots"].size(), 4u);
   EXPECT_EQ(j["lateral"]["roots"].size(), 4u);
 }

@@ -1,11 +1,15 @@
-# Independent check, not part of the build: the Boeing 747 at 40,000 ft, M 0.8 (Heffley &
+# Independent check: the Boeing 747 at 40,000 ft, M 0.8 (Heffley &
 # Jewell, NASA CR-2144, 1972, as tabulated by Etkin & Reid, Dynamics of Flight: Stability
 # and Control, 3rd ed., 1996, Tables 6.1 and 6.5), its plant matrices built from the
 # book's own body-force coefficients C_X, C_Z and its printed closed forms (eq. 4.9,18 with
 # the dimensional derivatives of Table 4.4; eq. 4.9,19 with the primed inertias of
 # eq. 4.9,20 and Table 4.5), written separately from flexstab, whose C++ code works from
-# C_L, C_D and an LU solve instead. Prints the roots with numpy.
-# Run: python3 tests/reference/aircraft_modes.py (needs numpy).
+# C_L, C_D and an LU solve instead. Prints the roots with numpy; with --json OUT.json writes
+# them (ctest runs it so, fixture reference_aircraft_modes, for
+# tests/analysis/test_dynamic_stability.cpp and tests/io/test_stability_command.cpp).
+import json
+import sys
+
 import numpy as np
 
 # Flight condition and airplane (SI, Etkin & Reid sec. 6.2 and 6.8).
@@ -61,6 +65,32 @@ A_lat = np.array([
     [Lv / Ixp + Izxp * Nv, Lp / Ixp + Izxp * Np, Lr / Ixp + Izxp * Nr, 0.0],
     [Izxp * Lv + Nv / Izp, Izxp * Lp + Np / Izp, Izxp * Lr + Nr / Izp, 0.0],
     [0.0, 1.0, np.tan(th0), 0.0]])
+
+def modes(A, lateral):
+    lam, vec = np.linalg.eig(A)
+    out = {}
+    pairs = sorted([k for k in range(4) if lam[k].imag > 1e-12], key=lambda k: -abs(lam[k]))
+    reals = sorted([k for k in range(4) if abs(lam[k].imag) <= 1e-12], key=lambda k: -abs(lam[k]))
+    names = (["dutch_roll"] if lateral else ["short_period", "phugoid"])
+    for name, k in zip(names, pairs):
+        l = lam[k]; wn = abs(l)
+        m = {"re": l.real, "im": l.imag, "omega_n": wn, "zeta": -l.real / wn}
+        if lateral:
+            v = vec[:, k]; beta = v[0] / u0
+            m["phi_over_beta"] = abs(v[3] / beta)
+            m["phi_over_beta_phase_deg"] = float(np.degrees(np.angle(v[3] / beta)))
+        out[name] = m
+    if lateral:
+        out["roll"] = {"re": lam[reals[0]].real}
+        out["spiral"] = {"re": lam[reals[1]].real}
+    return out
+
+
+if len(sys.argv) > 2 and sys.argv[1] == "--json":
+    with open(sys.argv[2], "w") as f:
+        json.dump({"source": "tests/reference/aircraft_modes.py",
+                   "longitudinal": modes(A_lon, False), "lateral": modes(A_lat, True)}, f, indent=1)
+    sys.exit(0)
 
 np.set_printoptions(precision=7, suppress=False)
 for name, A in (("longitudinal (u, w, q, theta)", A_lon), ("lateral (v, p, r, phi)", A_lat)):
