@@ -1,4 +1,6 @@
 flexstab_add_reference(vlm_horseshoe vlm_horseshoe.py)
+# The 2-D control-point study quoted in docs/theory.md, checked by the script itself.
+add_test(NAME reference_plate_2d COMMAND ${FLEXSTAB_REFERENCE_PYTHON} ${PROJECT_SOURCE_DIR}/tests/reference/plate_2d.py --check)
 flexstab_add_test(test_subsonic_wings SOURCES test_subsonic_wings.cpp)
 flexstab_add_test(test_supersonic_wings SOURCES test_supersonic_wings.cpp)
 flexstab_add_test(test_symmetry SOURCES test_symmetry.cpp)
