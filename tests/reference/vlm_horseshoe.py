@@ -3,8 +3,11 @@
 # ctest runs it first (fixture reference_vlm_horseshoe, tests/validation/CMakeLists.txt) with
 #   /usr/bin/python3 tests/reference/vlm_horseshoe.py --json OUT.json
 # and tests/validation/test_subsonic_wings.cpp reads OUT.json: the roll damping of elliptic
-# wings, first-order Richardson-extrapolated from 4 x 24 and 8 x 48 lattices. Without
-# --json it prints the values (and the rectangular-wing lift slopes) instead.
+# wings and the lift slope of constant-chord wings swept about their mid-chord line (at
+# Mach M through the Prandtl-Glauert-Goethert rule: the incompressible wing stretched by
+# 1/beta in x, CL_alpha(M) = CL'_alpha referenced to the unstretched area), each
+# first-order Richardson-extrapolated from 4 x 24 and 8 x 48 lattices (full span, cosine in
+# span, uniform in chord). Without --json it prints the values instead.
 import json
 import numpy as np, sys
 # Classical horseshoe vortex lattice (1/4-3/4 rule), planar, incompressible, rectangular wing chord 1.
@@ -38,6 +41,22 @@ json_out = sys.argv[2] if len(sys.argv) > 2 and sys.argv[1] == "--json" else Non
 if json_out is None:
     for A in [4,6,10]:
         print(A,[round(vlm(A,nc,ns),4) for nc,ns in [(4,20),(8,40),(8,80)]])
+def vlm_swept(A, nc, ns, sweep_deg=0.0, mach=0.0):
+    B = np.sqrt(1 - mach**2)
+    t = np.tan(np.radians(sweep_deg))
+    b = A; th = np.linspace(0, np.pi, ns+1); y = -0.5*b*np.cos(th)
+    xs = np.linspace(0, 1, nc+1)
+    P = []; HA = []; HB = []
+    for j in range(ns):
+        for i in range(nc):
+            x0 = xs[i]; h = xs[i+1] - xs[i]
+            ya, yb = y[j], y[j+1]; ym = 0.5*(ya + yb)
+            HA.append([(x0 + 0.25*h + t*abs(ya))/B, ya, 0]); HB.append([(x0 + 0.25*h + t*abs(yb))/B, yb, 0])
+            P.append([(x0 + 0.75*h + t*abs(ym))/B, ym, 0])
+    P = np.array(P); HA = np.array(HA); HB = np.array(HB); d = np.array([1., 0, 0]); Pm = P[:, None, :]
+    Am = (seg(Pm, HA[None], HB[None]) + semi(Pm, HB[None], d) - semi(Pm, HA[None], d))[..., 2]
+    G = np.linalg.solve(Am, -np.ones(len(P)))  # alpha = 1 rad, V = 1
+    return 2*np.sum(G*(HB[:, 1] - HA[:, 1]))/A
 def vlm_ell_roll(A, nc, ns):
     b=A; c0=4*b/(np.pi*A); th=np.linspace(0,np.pi,ns+1); y=-0.5*b*np.cos(th)
     P=[];HA=[];HB=[];
@@ -61,6 +80,14 @@ for A in [4,6,10]:
                   "Cl_p_lifting_line": -np.pi * A / (4 * (A + 4))})
     if json_out is None:
         print('ellroll', A, [round(coarse, 4), round(fine, 4)], -np.pi*A/(4*(A+4)))
+slopes = []
+for A, sweep, mach in [(2, 0, 0), (4, 0, 0), (6, 0, 0), (10, 0, 0), (6, 0, 0.6), (4, 45, 0), (4, 45, 0.7)]:
+    coarse, fine = vlm_swept(A, 4, 24, sweep, mach), vlm_swept(A, 8, 48, sweep, mach)
+    slopes.append({"aspect": A, "sweep_half_chord_deg": sweep, "mach": mach, "CL_alpha_4x24": coarse,
+                   "CL_alpha_8x48": fine, "CL_alpha_extrapolated": 2 * fine - coarse})
+    if json_out is None:
+        print('lift slope', A, sweep, mach, [round(coarse, 4), round(fine, 4)], round(2 * fine - coarse, 4))
 if json_out is not None:
     with open(json_out, "w") as f:
-        json.dump({"source": "tests/reference/vlm_horseshoe.py", "elliptic_roll_damping": rolls}, f, indent=1)
+        json.dump({"source": "tests/reference/vlm_horseshoe.py", "elliptic_roll_damping": rolls,
+                   "lift_slope": slopes}, f, indent=1)

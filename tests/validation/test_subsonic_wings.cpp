@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
 
 #include "flexstab/aero/forces.hpp"
 #include "tests/support/solve.hpp"
@@ -57,18 +59,47 @@ TEST(EllipticWing, SpanLoadIsEllipticAndEfficiencyIsOne) {
 struct Helmbold { double aspect, sweep_deg, mach, cla; };
 class HelmboldBand : public ::testing::TestWithParam<Helmbold> {};
 
-// S2/S3: CL_alpha = 2 pi A / (2 + sqrt(A^2 B^2 (1 + tan^2(L_c/2) / B^2) + 4)) is a fit to
-// lifting-surface theory (USAF DATCOM 4.1.3.2): a band of a few percent. For untapered
-// unswept wings it lies about 5% above lifting-surface theory (a classical horseshoe vortex
-// lattice gives 3.64-3.68 at A = 4 and 4.25-4.28 at A = 6), hence a 6% band.
-TEST_P(HelmboldBand, LiftSlopeWithinDatcomBand) {
-  const auto [aspect, sweep, mach, cla_ref] = GetParam();
-  // Constant-chord wing swept about its mid-chord line (Lambda_c/2 = sweep), chord 1.
-  auto g = support::rectangular_wing(aspect, 8, static_cast<int>(std::lround(4 * aspect)), 1.0, 1.0);
-  g.surfaces[0].sections[1].xle[0] = std::tan(sweep * pi / 180) * 0.5 * aspect;
-  const auto s = support::solve(g, mach);
-  const double cla = s.result.derivatives.get("CL", "alpha");
-  EXPECT_NEAR(cla / cla_ref, 1.0, 0.06) << "A " << aspect << " sweep " << sweep << " M " << mach;
+/// The first reference record of `key` in tests/reference/vlm_horseshoe.py's JSON (run by
+/// ctest first, fixture reference_vlm_horseshoe) for which `match` holds; null if none.
+nlohmann::json vlm_reference(const std::string& key, const std::function<bool(const nlohmann::json&)>& match) {
+  const char* dir = std::getenv("FLEXSTAB_REFERENCE_DIR");
+  if (!dir) return nullptr;
+  std::ifstream in(std::string(dir) + "/vlm_horseshoe.json");
+  if (!in) return nullptr;
+  const auto all = nlohmann::json::parse(in);
+  for (const auto& r : all[key])
+    if (match(r)) return r;
+  return nullptr;
+}
+
+// S2/S3: lift slope of constant-chord wings swept about their mid-chord line, two-sided
+// against an independent lifting-surface value: the horseshoe vortex lattice of
+// tests/reference/vlm_horseshoe.py (compressibility by the Prandtl-Glauert-Goethert rule),
+// both codes Richardson-extrapolated (flexstab from 8 x 4A and 16 x 8A per half, cosine;
+// the lattice from 4 x 24 and 8 x 48). Measured (flexstab / lattice - 1): A 2 -0.10%, A 4
+// -0.24%, A 6 -0.28%, A 10 -0.31% (AVL 3.32's converged rect_a10: 4.8385, flexstab 4.8262),
+// A 6 M 0.6 -0.27%, A 4 45 deg -0.07%, A 4 45 deg M 0.7 -0.00%. Asserted: 1%. The DATCOM
+// (Helmbold) fit CL_alpha = 2 pi A / (2 + sqrt(A^2 B^2 (1 + tan^2(L_c/2) / B^2) + 4))
+// (USAF DATCOM 4.1.3.2) is only printed with a failure: it lies 3-7% above both lattices
+// for these untapered wings, a band too wide to test anything.
+TEST_P(HelmboldBand, LiftSlopeEqualsAnIndependentVortexLattice) {
+  const auto [aspect, sweep, mach, cla_datcom] = GetParam();
+  const auto ref = vlm_reference("lift_slope", [&](const nlohmann::json& r) {
+    return r["aspect"].get<double>() == aspect && r["sweep_half_chord_deg"].get<double>() == sweep &&
+           r["mach"].get<double>() == mach;
+  });
+  if (!std::getenv("FLEXSTAB_REFERENCE_DIR")) GTEST_SKIP() << "FLEXSTAB_REFERENCE_DIR not set (run through ctest)";
+  ASSERT_FALSE(ref.is_null()) << "no lattice value for A " << aspect << " sweep " << sweep << " M " << mach;
+  double cla[2];
+  for (int level : {0, 1}) {
+    // Constant-chord wing swept about its mid-chord line (Lambda_c/2 = sweep), chord 1.
+    auto g = support::rectangular_wing(aspect, 8 << level, static_cast<int>(std::lround(4 * aspect)) << level, 1.0, 1.0);
+    g.surfaces[0].sections[1].xle[0] = std::tan(sweep * pi / 180) * 0.5 * aspect;
+    cla[level] = support::solve(g, mach).result.derivatives.get("CL", "alpha");
+  }
+  const double extrapolated = 2.0 * cla[1] - cla[0];
+  EXPECT_NEAR(extrapolated / ref["CL_alpha_extrapolated"].get<double>(), 1.0, 0.01)
+      << "A " << aspect << " sweep " << sweep << " M " << mach << " (DATCOM fit " << cla_datcom << ")";
 }
 
 INSTANTIATE_TEST_SUITE_P(Datcom, HelmboldBand,
