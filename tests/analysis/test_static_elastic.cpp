@@ -175,6 +175,40 @@ TEST(StaticElastic, LiftEffectivenessFollowsTheStripTheoryCurveInQOverQD) {
   }
 }
 
+// The same against the independent lifting-line model (tests/reference/
+// divergence_lifting_line.py, fixture reference_divergence_lifting_line): the lift
+// effectiveness CL_alpha(q) / CL_alpha(0) of the 16 c semi-span wing at the absolute dynamic
+// pressures 0.1, 0.3, 0.5 of the lifting line's q_D, flexstab Aitken-extrapolated over
+// Nchord 8, 16, 32. Lifting line: 1.0930, 1.3580, 1.8333. Measured (flexstab / lifting
+// line - 1): +0.06%, +0.32%, +1.15%, growing toward divergence as flexstab's q_D (0.5%
+// below the lifting line's) puts the same q nearer its own q_D, times d(effectiveness) /
+// d(q/q_D) ~ 2.3 at 0.5. Asserted two-sided: 0.5%, 1%, 2%.
+TEST(StaticElastic, LiftEffectivenessEqualsLiftingLineAtTheSameDynamicPressure) {
+  const char* dir = std::getenv("FLEXSTAB_REFERENCE_DIR");
+  if (!dir) GTEST_SKIP() << "FLEXSTAB_REFERENCE_DIR not set (run through ctest)";
+  std::ifstream in(std::string(dir) + "/divergence_lifting_line.json");
+  ASSERT_TRUE(in) << "run the reference_divergence_lifting_line test first (ctest does)";
+  const auto ref = nlohmann::json::parse(in);
+  ASSERT_EQ(ref["lift_effectiveness"].size(), 3u);
+  double e[3][3];  // [Nchord level][case]
+  for (int k = 0; k < 3; ++k) {
+    const auto w = elastic_wing(16.0, 32, 32, 8 << k);
+    const Eigen::MatrixXd G = structure::fixed_free_flexibility(w->assembled, w->root);
+    const double rigid = cl_alpha(*w->rigid);
+    for (int c = 0; c < 3; ++c)
+      e[k][c] = cl_alpha(analysis::StaticElastic(*w->ops, G, ref["lift_effectiveness"][c]["q_Pa"].get<double>())) / rigid;
+  }
+  for (int c = 0; c < 3; ++c) {
+    const double d1 = e[1][c] - e[0][c], d2 = e[2][c] - e[1][c];
+    const double x = std::abs(d2 - d1) > 1e-12 ? e[2][c] - d2 * d2 / (d2 - d1) : e[2][c];
+    const double ll = ref["lift_effectiveness"][c]["ratio"].get<double>();
+    std::printf("q/q_D(LL) %.1f: effectiveness %.4f %.4f %.4f -> %.4f, lifting line %.4f (%+.2f%%)\n",
+                ref["lift_effectiveness"][c]["q_over_q_D"].get<double>(), e[0][c], e[1][c], e[2][c], x, ll,
+                100 * (x / ll - 1));
+    EXPECT_NEAR(x / ll, 1.0, c == 0 ? 0.005 : c == 1 ? 0.01 : 0.02) << "case " << c;
+  }
+}
+
 TEST(StaticElastic, ConditionAtOrBeyondDivergenceIsRefusedWithQD) {
   const auto w = elastic_wing(4.0, 8, 8, 4);
   const Eigen::MatrixXd G = structure::fixed_free_flexibility(w->assembled, w->root);
