@@ -21,26 +21,6 @@ def semi(P, A, d):  # semi-infinite from A along d (unit x)
     r=P-A; c=np.cross(d,r); n2=np.sum(c*c,axis=-1); nr=np.linalg.norm(r,axis=-1)
     f=np.where(n2>1e-16,(1+np.sum(r*d,axis=-1)/nr)/(4*np.pi*np.where(n2>1e-16,n2,1)),0)
     return c*f[...,None]
-def vlm(A, nc, ns):
-    b=A; th=np.linspace(0,np.pi,ns+1); y=-0.5*b*np.cos(th)
-    xs=np.linspace(0,1,nc+1)
-    P=[];HA=[];HB=[]
-    for j in range(ns):
-        for i in range(nc):
-            x0=xs[i]; h=xs[i+1]-xs[i]
-            HA.append([x0+0.25*h,y[j],0]); HB.append([x0+0.25*h,y[j+1],0])
-            P.append([x0+0.75*h,0.5*(y[j]+y[j+1]),0])
-    P=np.array(P);HA=np.array(HA);HB=np.array(HB); d=np.array([1.,0,0])
-    Pm=P[:,None,:]
-    v=seg(Pm,HA[None],HB[None]) + semi(Pm,HB[None],d) - semi(Pm,HA[None],d)
-    Am=v[...,2]
-    G=np.linalg.solve(Am,-np.ones(len(P))*1.0)  # alpha=1 rad, V=1
-    dy=(HB[:,1]-HA[:,1])
-    L=np.sum(G*dy); return 2*L/A
-json_out = sys.argv[2] if len(sys.argv) > 2 and sys.argv[1] == "--json" else None
-if json_out is None:
-    for A in [4,6,10]:
-        print(A,[round(vlm(A,nc,ns),4) for nc,ns in [(4,20),(8,40),(8,80)]])
 def vlm_swept(A, nc, ns, sweep_deg=0.0, mach=0.0):
     B = np.sqrt(1 - mach**2)
     t = np.tan(np.radians(sweep_deg))
@@ -57,6 +37,10 @@ def vlm_swept(A, nc, ns, sweep_deg=0.0, mach=0.0):
     Am = (seg(Pm, HA[None], HB[None]) + semi(Pm, HB[None], d) - semi(Pm, HA[None], d))[..., 2]
     G = np.linalg.solve(Am, -np.ones(len(P)))  # alpha = 1 rad, V = 1
     return 2*np.sum(G*(HB[:, 1] - HA[:, 1]))/A
+json_out = sys.argv[2] if len(sys.argv) > 2 and sys.argv[1] == "--json" else None
+if json_out is None:
+    for A in [4,6,10]:
+        print(A,[round(vlm_swept(A,nc,ns),4) for nc,ns in [(4,20),(8,40),(8,80)]])
 def vlm_ell_roll(A, nc, ns):
     b=A; c0=4*b/(np.pi*A); th=np.linspace(0,np.pi,ns+1); y=-0.5*b*np.cos(th)
     P=[];HA=[];HB=[];
