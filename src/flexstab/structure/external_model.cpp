@@ -359,7 +359,11 @@ ExternalModel load_external_op4(const ExternalOp4Files& files) {
   auto get = [&](const std::string& name) -> Eigen::MatrixXd {
     const std::string want = detail::upper(trim(name));
     for (const auto& mat : all)
-      if (mat.name == want) return mat.values;
+      if (mat.name == want) {
+        if (mat.is_complex())
+          throw InputError(source, 0, "matrix '" + want + "' NTYPE", "a real matrix (1 or 2)", "complex (" + std::to_string(mat.type) + ")");
+        return mat.values;
+      }
     std::string present;
     for (const auto& mat : all) present += (present.empty() ? "" : ", ") + mat.name;
     throw InputError(source, 0, "matrix name", "'" + want + "'", "only " + present);

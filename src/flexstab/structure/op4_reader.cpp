@@ -114,10 +114,9 @@ Op4Matrix read_one(Lines& in) {
   if (m.name.empty()) throw InputError(in.file(), head_line, "header NAME (columns 33-40)", "a matrix name", "blank");
   if (ncol < 1 || nrow < 1)
     throw InputError(in.file(), head_line, where + " NCOL, NROW", ">= 1", std::to_string(ncol) + ", " + std::to_string(nrow_signed));
-  if (type == 3 || type == 4)
-    throw InputError(in.file(), head_line, where + " NTYPE", "1 or 2 (real); complex matrices are not read", std::to_string(type));
-  if (type != 1 && type != 2)
-    throw InputError(in.file(), head_line, where + " NTYPE", "1 (real single) or 2 (real double)", std::to_string(type));
+  if (type < 1 || type > 4)
+    throw InputError(in.file(), head_line, where + " NTYPE",
+                     "1 (real single), 2 (real double), 3 (complex single) or 4 (complex double)", std::to_string(type));
   // Forms 3 (diagonal), 8 (identity), 9 (pseudo-identity) may be stored compressed:
   // refused rather than guessed.
   if (!(form == 1 || form == 2 || form == 4 || form == 5 || form == 6))
@@ -128,8 +127,14 @@ Op4Matrix read_one(Lines& in) {
                      std::to_string(nrow) + " x " + std::to_string(ncol));
   const NumberFormat fmt = number_format(in, head.size() > 40 ? head.substr(40) : "");
   m.form = static_cast<int>(form), m.type = static_cast<int>(type);
-  m.values = Eigen::MatrixXd::Zero(nrow, ncol);
-  const long long words_per_value = type == 2 ? 2 : 1;  // sparse string lengths count words
+  const bool complex = type == 3 || type == 4;
+  // A complex value is written as two numbers (real, imaginary). Dense NW counts numbers;
+  // sparse string lengths count words, a double number being 2 words (the files MSC Nastran
+  // writes: tests/data/structure/README.md).
+  const long long numbers_per_value = complex ? 2 : 1;
+  const long long words_per_value = numbers_per_value * (type == 2 || type == 4 ? 2 : 1);
+  Eigen::MatrixXd re = Eigen::MatrixXd::Zero(nrow, ncol);
+  Eigen::MatrixXd im = complex ? Eigen::MatrixXd::Zero(nrow, ncol) : Eigen::MatrixXd();
 
   while (true) {
     const std::string& rec = in.take(where + " column record");
@@ -146,12 +151,20 @@ Op4Matrix read_one(Lines& in) {
       if (!last && (row0 < 0 || row0 + count > nrow))
         throw InputError(in.file(), line, col + " rows", "within 1.." + std::to_string(nrow),
                          std::to_string(row0 + 1) + ".." + std::to_string(row0 + count));
-      read_values(in, fmt, count, col, [&](long long k, double v) {
-        if (!last) m.values(row0 + k, icol - 1) = v;
+      read_values(in, fmt, count * numbers_per_value, col, [&](long long k, double v) {
+        if (last) return;
+        const long long row = row0 + k / numbers_per_value;
+        (k % numbers_per_value == 0 ? re : im)(row, icol - 1) = v;
       });
     };
-    if (irow > 0) {
-      store(irow - 1, nw, rec_line);  // dense: NW values from row IROW
+    if (last) {
+      // The closing record's NW dummy numbers (one, for complex types too), discarded.
+      read_values(in, fmt, nw, col, [](long long, double) {});
+    } else if (irow > 0) {
+      // Dense: NW numbers from row IROW.
+      if (nw % numbers_per_value != 0)
+        throw InputError(in.file(), rec_line, col + " NW", "an even count (real, imaginary pairs)", std::to_string(nw));
+      store(irow - 1, nw / numbers_per_value, rec_line);
     } else if (irow == 0) {
       // Sparse: NW words of strings, each a header then its values. Non-bigmat header
       // IS = IROW + 65536 (L + 1) (one word); bigmat header "L+1 IROW" (two words).
@@ -179,15 +192,20 @@ Op4Matrix read_one(Lines& in) {
     }
     if (last) break;
   }
+  if (complex) m.complex_values = re.cast<std::complex<double>>() + std::complex<double>(0.0, 1.0) * im.cast<std::complex<double>>();
+  else m.values = std::move(re);
   if (m.form == 6) {
-    const double scale = m.values.cwiseAbs().maxCoeff();
+    // Symmetric (not Hermitian) for complex forms too: NASTRAN form 6 is A = A^T.
+    const Eigen::MatrixXd skew = complex ? (m.complex_values - m.complex_values.transpose()).cwiseAbs().eval()
+                                         : (m.values - m.values.transpose()).cwiseAbs().eval();
+    const double scale = complex ? m.complex_values.cwiseAbs().maxCoeff() : m.values.cwiseAbs().maxCoeff();
     Eigen::Index i = 0, j = 0;
-    const double worst = (m.values - m.values.transpose()).cwiseAbs().maxCoeff(&i, &j);
+    const double worst = skew.maxCoeff(&i, &j);
     if (worst > 1e-8 * scale)
       throw InputError(in.file(), head_line, where + " (form 6, symmetric)",
                        "A(i,j) = A(j,i) to 1e-8 of max |A|",
-                       "A(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") - A(" + std::to_string(j + 1) + "," +
-                           std::to_string(i + 1) + ") = " + std::to_string(m.values(i, j) - m.values(j, i)));
+                       "|A(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") - A(" + std::to_string(j + 1) + "," +
+                           std::to_string(i + 1) + ")| = " + std::to_string(worst));
   }
   return m;
 }
@@ -221,7 +239,11 @@ Eigen::MatrixXd read_op4_matrix(const std::string& path, const std::string& name
   const std::string want = upper(trim(name));
   std::string present;
   for (auto& m : read_op4(path)) {
-    if (m.name == want) return std::move(m.values);
+    if (m.name == want) {
+      if (m.is_complex())
+        throw InputError(path, 0, "matrix '" + want + "' NTYPE", "a real matrix (1 or 2)", "complex (" + std::to_string(m.type) + ")");
+      return std::move(m.values);
+    }
     present += (present.empty() ? "" : ", ") + m.name;
   }
   throw InputError(path, 0, "matrix name", "'" + want + "'", "only " + present);
