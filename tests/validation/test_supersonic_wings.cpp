@@ -111,8 +111,9 @@ TEST(Ackeret, RollingWingStripsOutsideTipConesFollowStripTheory) {
 // P3: supersonic leading edge (m = B tan(eps) > 1): CL_alpha = 4/B, x_ac = 2/3 c_root.
 // Pointed tip (tip chord 0). Richardson-extrapolated (first order) from 20 x 20 and 40 x 40
 // panels per half. Measured: 2.32639, 2.31793 -> 2.30947 (exact 2.30940, +0.003%); x_np
-// 0.66602, 0.66632 -> 0.66663. Asserted: the finest level within 1%, the extrapolated
-// value within 0.1% and 0.001 c_root.
+// 0.66602, 0.66632 -> 0.66663 (levels +0.73/+0.37%, ratio 0.50). Asserted: the error
+// ratio below 0.6, the finest level within 0.5%, the extrapolated value within 0.03% and
+// x_np within 3e-4 c_root of 2/3.
 TEST(DeltaWing, SupersonicLeadingEdgeMatchesPuckett) {
   const double mach = 2.0, aspect = 4.0;  // tan(eps) = 1, m = 1.732
   const double cla_exact = 4.0 / beta_of(mach);
@@ -125,9 +126,13 @@ TEST(DeltaWing, SupersonicLeadingEdgeMatchesPuckett) {
     xnp[level - 1] = *s.result.x_np;
   }
   const double cla_x = 2.0 * cla[1] - cla[0], xnp_x = 2.0 * xnp[1] - xnp[0];
-  EXPECT_NEAR(cla[1] / cla_exact, 1.0, 0.01);
-  EXPECT_NEAR(cla_x / cla_exact, 1.0, 0.001);
-  EXPECT_NEAR(xnp_x, 2.0 / 3.0, 0.001);
+  const double err1 = cla[0] / cla_exact - 1.0, err2 = cla[1] / cla_exact - 1.0;
+  std::printf("supersonic-edge delta: CL_alpha errors %+.3f%% %+.3f%%, extrapolated %+.4f%%, x_np %.5f\n",
+              100 * err1, 100 * err2, 100 * (cla_x / cla_exact - 1.0), xnp_x);
+  EXPECT_LT(std::abs(err2), 0.6 * std::abs(err1));
+  EXPECT_NEAR(cla[1] / cla_exact, 1.0, 0.005);
+  EXPECT_NEAR(cla_x / cla_exact, 1.0, 3e-4);
+  EXPECT_NEAR(xnp_x, 2.0 / 3.0, 3e-4);
 }
 
 struct DeltaCase { double aspect, mach; };
@@ -137,9 +142,9 @@ class SubsonicEdgeDelta : public ::testing::TestWithParam<DeltaCase> {};
 // square-root leading-edge singularity is resolved only as the paneling is refined:
 // Richardson-extrapolated (first order) from 20 x 20 and 40 x 40 panels per half. Measured
 // (extrapolated / exact - 1): A 2 M 1.414 -0.19%, A 2 M 2 -0.22%, A 1 M 2 -0.18% (the levels
-// +4.0/+1.9%, +3.2/+1.5%, +4.3/+2.1%). Asserted: the extrapolated value within 0.5% (the
-// measured -0.2% and the margin of the first-order extrapolation's residual), the error ratio
-// of the levels below 0.7 (measured 0.47-0.49).
+// +4.0/+1.9%, +3.2/+1.5%, +4.3/+2.1%). Asserted: the extrapolated value within 0.35% (the
+// measured -0.2%, a residual of the first-order extrapolation of the square-root edge, plus
+// margin), the error ratio of the levels below 0.6 (measured 0.47-0.49).
 TEST_P(SubsonicEdgeDelta, LiftSlopeConvergesToStewartBrown) {
   const auto [aspect, mach] = GetParam();
   const double t = aspect / 4.0, m = beta_of(mach) * t;
@@ -151,8 +156,10 @@ TEST_P(SubsonicEdgeDelta, LiftSlopeConvergesToStewartBrown) {
     cla[level - 1] = s.result.derivatives.get("CL", "alpha");
   }
   const double cla_x = 2.0 * cla[1] - cla[0];
-  EXPECT_NEAR(cla_x / cla_exact, 1.0, 0.005) << "A " << aspect << " M " << mach;
-  EXPECT_LT(std::abs(cla[1] / cla_exact - 1.0), 0.7 * std::abs(cla[0] / cla_exact - 1.0));
+  std::printf("subsonic-edge delta A %g M %.3f: CL_alpha errors %+.3f%% %+.3f%%, extrapolated %+.3f%%\n", aspect, mach,
+              100 * (cla[0] / cla_exact - 1.0), 100 * (cla[1] / cla_exact - 1.0), 100 * (cla_x / cla_exact - 1.0));
+  EXPECT_NEAR(cla_x / cla_exact, 1.0, 0.0035) << "A " << aspect << " M " << mach;
+  EXPECT_LT(std::abs(cla[1] / cla_exact - 1.0), 0.6 * std::abs(cla[0] / cla_exact - 1.0));
 }
 
 INSTANTIATE_TEST_SUITE_P(Stewart1946, SubsonicEdgeDelta,
