@@ -14,6 +14,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/geometry/panel_set.hpp"
+#include "flexstab/pipeline/case_pipeline.hpp"
 
 using namespace flexstab;
 namespace fs = std::filesystem;
@@ -78,7 +79,19 @@ TEST(RunCommand, WritesResultsMatchingTheLibrary) {
   ASSERT_EQ(dcp.size(), ps.size());
   const Eigen::VectorXd expect = aero.pressures(fc);
   for (std::size_t i = 0; i < dcp.size(); ++i) EXPECT_NEAR(dcp[i], expect[i], 1e-12);
-  EXPECT_GT(read_attribute(f, "/conditions/sup/coefficients", "CL"), 0.0);
+  // The supersonic condition, the same way at its own Mach number.
+  geometry::PanelingOptions popt_sup;
+  popt_sup.cp_chord_fraction = config::default_cp_fraction(1.8);
+  const auto ps_sup = geometry::build_panels(g, popt_sup);
+  const analysis::RigidAerodynamics aero_sup(ps_sup, config::reference_of(g), 1.8, g.cdp);
+  analysis::FlightCondition fc_sup;
+  fc_sup.alpha = 2.0 * std::numbers::pi / 180;
+  fc_sup.beta = 1.0 * std::numbers::pi / 180;
+  fc_sup.delta.assign(ps_sup.control_names.size(), 0.0);
+  const auto r_sup = aero_sup.analyse(fc_sup);
+  for (const auto& [name, value] : {std::pair{"CL", r_sup.coefficients.CL}, {"Cm", r_sup.coefficients.Cm},
+                                    {"CY", r_sup.coefficients.CY}, {"Cn", r_sup.coefficients.Cn}})
+    EXPECT_NEAR(read_attribute(f, "/conditions/sup/coefficients", name), value, 1e-12) << name;
   H5Fclose(f);
 
   std::ifstream js(dir / "summary.json");
@@ -87,7 +100,8 @@ TEST(RunCommand, WritesResultsMatchingTheLibrary) {
   EXPECT_EQ(summary[0]["name"], "sub");
   EXPECT_NEAR(summary[0]["Cm_alpha"].get<double>(), r.derivatives.get("Cm", "alpha"), 1e-12);
   EXPECT_NEAR(summary[1]["mach"].get<double>(), 1.8, 1e-15);
-  EXPECT_TRUE(summary[1].contains("Cn_rudder"));
+  ASSERT_TRUE(summary[1].contains("Cn_rudder"));
+  EXPECT_NEAR(summary[1]["Cn_rudder"].get<double>(), r_sup.derivatives.get("Cn", "rudder"), 1e-12);
 }
 
 namespace {
@@ -102,6 +116,25 @@ Ran run_case(const fs::path& dir, const std::string& yaml) {
                               (dir / "out.txt").string() + " 2>&1").c_str());
   std::ifstream in(dir / "out.txt");
   return {WEXITSTATUS(rc), std::string(std::istreambuf_iterator<char>(in), {})};
+}
+/// The library's SD&SS of every condition of the case file (pipeline::CasePipeline alone).
+std::vector<pipeline::ConditionAnalysis> library_analysis(const fs::path& yaml) {
+  const auto input = config::read_case(yaml.string());
+  pipeline::CasePipeline pipe(input);
+  std::vector<pipeline::ConditionAnalysis> out;
+  for (const auto& ci : input.conditions) out.push_back(pipe.analyse(ci));
+  return out;
+}
+/// The summary's columns against the library's: CL_alpha, Cm_alpha, (trimmed) alpha.
+void expect_columns_match(const nlohmann::json& cols, const pipeline::ConditionAnalysis& lib) {
+  ASSERT_EQ(cols.size(), lib.columns.size());
+  for (std::size_t k = 0; k < lib.columns.size(); ++k) {
+    const auto& d = lib.columns[k].stability.derivatives;
+    SCOPED_TRACE(lib.columns[k].name);
+    for (const auto& [name, value] : {std::pair{"CL_alpha", d.get("CL", "alpha")}, {"Cm_alpha", d.get("Cm", "alpha")}})
+      EXPECT_NEAR(cols[k]["derivatives"][name].get<double>(), value, 1e-12 * (1.0 + std::abs(value))) << name;
+    EXPECT_NEAR(cols[k]["alpha"].get<double>(), lib.columns[k].stability.condition.alpha, 1e-12);  // radians
+  }
 }
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / name;
@@ -175,6 +208,10 @@ TEST(RunCommand, FlexibleTransportGivesTrimmedRigidAndStaticElasticColumns) {
     EXPECT_LT(std::abs(c["trim_result"]["moment_residual"].get<double>()), 1e-10);
     EXPECT_EQ(c["modes"].size(), 5u);  // short period, phugoid, Dutch roll, roll, spiral
   }
+  // Every column is the library's (the case analysed by pipeline::CasePipeline alone).
+  const auto lib = library_analysis(dir / "case.yaml");
+  ASSERT_EQ(lib.size(), 3u);
+  for (std::size_t k = 0; k < lib.size(); ++k) expect_columns_match(summary[k]["sdss"]["columns"], lib[k]);
   // A swept-back wing washes out under load: less lift slope elastic than rigid, and
   // the cantilever (no inertia relief) less than the free airplane.
   const double rigid = cols[0]["derivatives"]["CL_alpha"], ff = cols[1]["derivatives"]["CL_alpha"],
@@ -248,10 +285,19 @@ TEST(RunCommand, NastranTwoSparWingThroughPlateSplines) {
   const auto s = nlohmann::json::parse(std::ifstream(dir / "summary.json"))["conditions"];
   const auto& cols = s[0]["sdss"]["columns"];
   ASSERT_EQ(cols.size(), 3u);
-  // Lift near the front spar bends it more than the rear one: the section twists nose up
-  // (wash-in), so the cantilevered wing has more lift slope than the rigid one.
-  EXPECT_GT(cols[2]["derivatives"]["CL_alpha"].get<double>(), 1.05 * cols[0]["derivatives"]["CL_alpha"].get<double>());
+  // The columns and both divergence pressures are the library's.
+  const auto lib = library_analysis(dir / "case.yaml");
+  ASSERT_EQ(lib.size(), 1u);
+  expect_columns_match(cols, lib[0]);
+  ASSERT_TRUE(lib[0].elastic);
   const double qd = s[0]["sdss"]["elastic"]["divergence_fixed_free_Pa"];
+  EXPECT_NEAR(qd, lib[0].elastic->divergence_fixed_free, 1e-9 * qd);
+  EXPECT_NEAR(s[0]["sdss"]["elastic"]["divergence_free_free_Pa"].get<double>(), lib[0].elastic->divergence_free_free,
+              1e-9 * qd);
+  // Lift near the front spar bends it more than the rear one: the section twists nose up
+  // (wash-in), so the cantilevered wing has more lift slope than the rigid one, and q_D
+  // lies above the case's 2000 Pa (else the run would have stopped with status 3).
+  EXPECT_GT(cols[2]["derivatives"]["CL_alpha"].get<double>(), cols[0]["derivatives"]["CL_alpha"].get<double>());
   EXPECT_GT(qd, 2000.0);
   EXPECT_TRUE(s[0]["sdss"]["elastic"]["rigid_surfaces"].empty());
 }
