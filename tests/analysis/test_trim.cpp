@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "flexstab/analysis/static_stability.hpp"
@@ -99,6 +100,44 @@ TEST(Trim, TrimmedStateFedBackAsGivenTrimHasZeroResiduals) {
   EXPECT_LT(std::abs(back.moment_residual), 1e-12);
   EXPECT_GT(r.condition.alpha, 0.0);
   EXPECT_NEAR(back.thrust, back.coefficients.CD * t.dynamic_pressure * 6.0, 1e-9);
+}
+
+// Option 1 by hand (seed paper, "Trim Solution"; Etkin & Reid, 3rd ed., sec. 2.4 for the
+// pull-up rate): to first order in the state, steady symmetric flight is the 2 x 2 system
+//   CL_a alpha + CL_de de = n W / (q S) - CL_0 - CL_q qhat,
+//   Cm_a alpha + Cm_de de =            - Cm_0 - Cm_q qhat,   qhat = (n - 1) g c / (2 V^2),
+// with the derivatives stated as the linear-force model's table at the zero state, solved
+// here by Cramer's rule. The model is not exactly linear in alpha (the body-axis force is
+// rotated to stability axes and the induced drag is quadratic), so the two differ at
+// second order: measured 0.2% of alpha at 2 deg, 1.2% at 6 deg. Asserted at light loads
+// (|alpha| under 1 deg, elevator under 1.3 deg), where the hand and the full trims differ
+// by 1.2-2.0e-4 deg (alpha) and 0.8-0.9e-4 deg (elevator): 2e-3 deg on each. A pull-up rate
+// 10% off fails it by 0.004-0.08 deg; a wrong lift requirement by far more.
+TEST(Trim, LightLoadTrimEqualsTheHandSolvedTwoByTwoSystem) {
+  const auto g = wing_tail(0.30);
+  const auto ps = geometry::build_panels(g);
+  const analysis::RigidAerodynamics aero(ps, config::reference_of(g), 0.3, 0.0, {}, {}, aero::ForceModel::linear);
+  analysis::FlightCondition zero;
+  zero.delta.assign(ps.control_names.size(), 0.0);
+  const auto z = aero.analyse(zero);
+  const auto& d = z.derivatives;
+  for (const auto& [mass, n] : {std::pair{100.0, 1.0}, {80.0, 1.4}, {60.0, 2.0}}) {
+    auto t = target(50.0, n);
+    t.weight = mass * t.g;
+    const double qhat = (n - 1.0) * t.g * 1.0 / (2.0 * t.speed * t.speed);  // cref 1 m
+    const double b1 = t.load_factor * t.weight / (t.dynamic_pressure * 6.0) - z.at_zero.CL - d.get("CL", "q") * qhat;
+    const double b2 = -z.at_zero.Cm - d.get("Cm", "q") * qhat;
+    const double a11 = d.get("CL", "alpha"), a12 = d.get("CL", "elevator");
+    const double a21 = d.get("Cm", "alpha"), a22 = d.get("Cm", "elevator");
+    const double det = a11 * a22 - a12 * a21;
+    const double alpha = (b1 * a22 - a12 * b2) / det, de = (a11 * b2 - a21 * b1) / det;
+    const auto r = analysis::trim_symmetric(aero, t, zero);
+    std::printf("m %.0f n %.1f: hand alpha %.6f deg, elevator %.6f deg; trim %.6f, %.6f\n", mass, n, alpha / kDeg,
+                de / kDeg, r.condition.alpha / kDeg, r.condition.delta[1] / kDeg);
+    EXPECT_NEAR(r.condition.alpha / kDeg, alpha / kDeg, 2e-3) << "n " << n;
+    EXPECT_NEAR(r.condition.delta[1] / kDeg, de / kDeg, 2e-3) << "n " << n;
+    EXPECT_NEAR(r.condition.qhat, qhat, 1e-12) << "n " << n;
+  }
 }
 
 TEST(Trim, ElevatorPerGEqualsTheSlopeOfPullUpTrims) {
