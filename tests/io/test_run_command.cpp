@@ -59,12 +59,22 @@ TEST(RunCommand, WritesResultsMatchingTheLibrary) {
   ASSERT_TRUE(fs::exists(dir / "results.h5"));
   ASSERT_TRUE(fs::exists(dir / "report.txt"));
 
-  // The library's own numbers for the subsonic condition.
+  // The library's own numbers for each condition: the geometry paneled for its Mach number.
   const auto g = config::read_avl(geo);
-  geometry::PanelingOptions popt;
-  popt.cp_chord_fraction = config::default_cp_fraction(0.5);
-  const auto ps = geometry::build_panels(g, popt);
-  const analysis::RigidAerodynamics aero(ps, config::reference_of(g), 0.5, g.cdp);
+  struct Library {
+    geometry::PanelSet ps;
+    std::unique_ptr<analysis::RigidAerodynamics> aero;
+  };
+  auto library = [&](double mach) {
+    geometry::PanelingOptions popt;
+    popt.cp_chord_fraction = config::default_cp_fraction(mach);
+    Library l{geometry::build_panels(g, popt), nullptr};
+    l.aero = std::make_unique<analysis::RigidAerodynamics>(l.ps, config::reference_of(g), mach, g.cdp);
+    return l;
+  };
+  const Library sub = library(0.5), sup = library(1.8);
+  const auto& ps = sub.ps;
+  const auto& aero = *sub.aero;
   analysis::FlightCondition fc;
   fc.alpha = 3.0 * std::numbers::pi / 180;
   fc.delta = config::parse_control_settings({"elevator=-2"}, ps.control_names, "test");
@@ -79,16 +89,12 @@ TEST(RunCommand, WritesResultsMatchingTheLibrary) {
   ASSERT_EQ(dcp.size(), ps.size());
   const Eigen::VectorXd expect = aero.pressures(fc);
   for (std::size_t i = 0; i < dcp.size(); ++i) EXPECT_NEAR(dcp[i], expect[i], 1e-12);
-  // The supersonic condition, the same way at its own Mach number.
-  geometry::PanelingOptions popt_sup;
-  popt_sup.cp_chord_fraction = config::default_cp_fraction(1.8);
-  const auto ps_sup = geometry::build_panels(g, popt_sup);
-  const analysis::RigidAerodynamics aero_sup(ps_sup, config::reference_of(g), 1.8, g.cdp);
+  // The supersonic condition.
   analysis::FlightCondition fc_sup;
   fc_sup.alpha = 2.0 * std::numbers::pi / 180;
   fc_sup.beta = 1.0 * std::numbers::pi / 180;
-  fc_sup.delta.assign(ps_sup.control_names.size(), 0.0);
-  const auto r_sup = aero_sup.analyse(fc_sup);
+  fc_sup.delta.assign(sup.ps.control_names.size(), 0.0);
+  const auto r_sup = sup.aero->analyse(fc_sup);
   for (const auto& [name, value] : {std::pair{"CL", r_sup.coefficients.CL}, {"Cm", r_sup.coefficients.Cm},
                                     {"CY", r_sup.coefficients.CY}, {"Cn", r_sup.coefficients.Cn}})
     EXPECT_NEAR(read_attribute(f, "/conditions/sup/coefficients", name), value, 1e-12) << name;
