@@ -21,7 +21,7 @@ def semi(P, A, d):  # semi-infinite from A along d (unit x)
     r=P-A; c=np.cross(d,r); n2=np.sum(c*c,axis=-1); nr=np.linalg.norm(r,axis=-1)
     f=np.where(n2>1e-16,(1+np.sum(r*d,axis=-1)/nr)/(4*np.pi*np.where(n2>1e-16,n2,1)),0)
     return c*f[...,None]
-def vlm_swept(A, nc, ns, sweep_deg=0.0, mach=0.0):
+def vlm_swept(A, nc, ns, sweep_deg=0.0, mach=0.0, with_xac=False):
     B = np.sqrt(1 - mach**2)
     t = np.tan(np.radians(sweep_deg))
     b = A; th = np.linspace(0, np.pi, ns+1); y = -0.5*b*np.cos(th)
@@ -36,7 +36,10 @@ def vlm_swept(A, nc, ns, sweep_deg=0.0, mach=0.0):
     P = np.array(P); HA = np.array(HA); HB = np.array(HB); d = np.array([1., 0, 0]); Pm = P[:, None, :]
     Am = (seg(Pm, HA[None], HB[None]) + semi(Pm, HB[None], d) - semi(Pm, HA[None], d))[..., 2]
     G = np.linalg.solve(Am, -np.ones(len(P)))  # alpha = 1 rad, V = 1
-    return 2*np.sum(G*(HB[:, 1] - HA[:, 1]))/A
+    L = G*(HB[:, 1] - HA[:, 1])  # each bound segment's lift, acting at its quarter chord
+    if with_xac:  # unswept, incompressible: aerodynamic centre from the leading edge, chords
+        return 2*np.sum(L)/A, np.sum(L*HA[:, 0])/np.sum(L)
+    return 2*np.sum(L)/A
 json_out = sys.argv[2] if len(sys.argv) > 2 and sys.argv[1] == "--json" else None
 if json_out is None:
     for A in [4,6,10]:
@@ -71,7 +74,14 @@ for A, sweep, mach in [(2, 0, 0), (4, 0, 0), (6, 0, 0), (10, 0, 0), (6, 0, 0.6),
                    "CL_alpha_8x48": fine, "CL_alpha_extrapolated": 2 * fine - coarse})
     if json_out is None:
         print('lift slope', A, sweep, mach, [round(coarse, 4), round(fine, 4)], round(2 * fine - coarse, 4))
+# Aerodynamic centre of the A = 8 rectangle (the chordwise-convergence claim of docs/theory.md,
+# "Panels"): the 1/4-3/4 lattice puts the 2-D a.c. at c/4 at any chordwise count, so only the
+# spanwise count matters; Richardson from 8 x 48 and 8 x 96 (cosine in span).
+xac = [vlm_swept(8, 8, ns, with_xac=True)[1] for ns in (48, 96)]
+aerodynamic_centre = {"aspect": 8, "x_ac_8x48": xac[0], "x_ac_8x96": xac[1], "x_ac_extrapolated": 2 * xac[1] - xac[0]}
+if json_out is None:
+    print('a.c. A 8', [round(v, 5) for v in xac], round(2 * xac[1] - xac[0], 5))
 if json_out is not None:
     with open(json_out, "w") as f:
         json.dump({"source": "tests/reference/vlm_horseshoe.py", "elliptic_roll_damping": rolls,
-                   "lift_slope": slopes}, f, indent=1)
+                   "lift_slope": slopes, "aerodynamic_centre": [aerodynamic_centre]}, f, indent=1)

@@ -1,7 +1,7 @@
 // Subsonic lifting surfaces against lifting-line and lifting-surface theory (sources named
 // at each test): S1 elliptic loading and span efficiency, S2/S3
 // Helmbold / DATCOM lift-slope bands, S4 the Prandtl-Glauert (Goethert) identity, S5 roll
-// damping of the elliptic wing.
+// damping of the elliptic wing, S6 the chordwise convergence of the aerodynamic centre.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,3 +154,30 @@ TEST_P(EllipticRollDamping, RollDampingEqualsAnIndependentVortexLattice) {
 }
 
 INSTANTIATE_TEST_SUITE_P(VortexLattice, EllipticRollDamping, ::testing::Values(4.0, 6.0, 10.0));
+
+// S6: the aerodynamic centre of constant-pressure panels converges at first order in the
+// chordwise panel size, by about 0.18 c / N (docs/theory.md, "Panels"; the 2-D version is
+// tests/reference/plate_2d.py). A = 8 rectangle, 48 cosine strips per half, uniform chordwise
+// N = 8, 16, 32, against the horseshoe lattice of tests/reference/vlm_horseshoe.py (its
+// 1/4-3/4 rule has the 2-D a.c. exact at any N; Richardson in span from 48 and 96 strips):
+// x_ac 0.24214 c. Measured: x_np 0.26500, 0.25342, 0.24781 c, errors N e = 0.183, 0.180,
+// 0.181 c, ratios 0.49, 0.50; flexstab's chordwise Richardson 0.24220 (+6e-5 c). Asserted:
+// N e within 0.16-0.20 c, ratio per halving 0.45-0.55, the Richardson value within 3e-4 c.
+TEST(AerodynamicCentre, ChordwiseErrorIsFirstOrderAndItsSizeIsAsDocumented) {
+  const auto ref = vlm_reference("aerodynamic_centre", [](const nlohmann::json& r) { return r["aspect"] == 8; });
+  if (!std::getenv("FLEXSTAB_REFERENCE_DIR")) GTEST_SKIP() << "FLEXSTAB_REFERENCE_DIR not set (run through ctest)";
+  ASSERT_FALSE(ref.is_null()) << "no aerodynamic_centre record in vlm_horseshoe.json";
+  const double x_ref = ref["x_ac_extrapolated"].get<double>();
+  double x[3], err[3];
+  for (int level : {0, 1, 2}) {
+    const int n = 8 << level;
+    const auto s = support::solve(support::rectangular_wing(8.0, n, 48, 0.0, 1.0), 0.0);
+    ASSERT_TRUE(s.result.x_np);
+    x[level] = *s.result.x_np;  // chord 1, leading edge at x = 0
+    err[level] = x[level] - x_ref;
+    EXPECT_NEAR(n * err[level], 0.18, 0.02) << "N " << n << " x_np " << x[level];
+  }
+  EXPECT_NEAR(err[1] / err[0], 0.5, 0.05);
+  EXPECT_NEAR(err[2] / err[1], 0.5, 0.05);
+  EXPECT_NEAR(2.0 * x[2] - x[1], x_ref, 3e-4);
+}
