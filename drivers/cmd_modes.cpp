@@ -9,6 +9,7 @@
 #include "drivers/commands.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/io/atomic_file.hpp"
 #include "flexstab/io/sdss_report.hpp"
 #include "flexstab/io/structure_results.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
@@ -33,10 +34,12 @@ void add_modes_command(CLI::App& app, Action& action) {
       for (const auto& w : c.structure->warnings) std::cerr << "flexstab: warning: structure: " << w << "\n";
       const auto flex = pipeline::structure_stage(*c.structure);
       const auto dir = std::filesystem::path(c.output_directory);
-      std::filesystem::create_directories(dir);
-      std::filesystem::remove(dir / "modes.h5");  // a fresh file, not an extended old one
-      io::write_structure_results((dir / "modes.h5").string(), (dir / "modes.xdmf").string(), flex->assembled,
-                                  flex->modes, {&flex->free_free, "free-free (mean axes)"});
+      io::make_directories(dir.string());
+      // A fresh file (a temporary one, published whole), not an extended old one.
+      io::publish_h5((dir / "modes.h5").string(), [&](io::H5File& f) {
+        io::write_structure(f, flex->assembled, flex->modes, {&flex->free_free, "free-free (mean axes)"});
+      });
+      io::write_structure_xdmf((dir / "modes.xdmf").string(), "modes.h5", flex->assembled, flex->modes);
       if (a->json)
         std::cout << io::structure_json(c.structure->source, flex->assembled, flex->modes, flex->clamp).dump(2)
                   << "\n";

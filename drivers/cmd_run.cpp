@@ -18,6 +18,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/io/atomic_file.hpp"
 #include "flexstab/io/case_results.hpp"
 #include "flexstab/io/derivative_report.hpp"
 #include "flexstab/io/error_estimate_report.hpp"
@@ -91,19 +92,28 @@ void add_run_command(CLI::App& app, Action& action) {
         results.push_back(std::move(r));
         std::cout << "flexstab: condition " << ci.name << " done (Mach " << ci.mach << ")\n";
       }
-      std::filesystem::create_directories(c.output_directory);
       const auto dir = std::filesystem::path(c.output_directory);
-      io::write_case_results((dir / "results.h5").string(), c.title, c.file, *analysis.mach_stage(c.conditions.front().mach).panels, results);
-      if (flex)
-        io::write_structure_results((dir / "results.h5").string(), (dir / "structure.xdmf").string(), flex->assembled,
-                                    flex->modes, {&flex->free_free, "free-free (mean axes)"});
+      io::make_directories(dir.string());
+      // Each file is published whole or not at all (io/atomic_file.hpp): results.h5 with
+      // every condition (and the structure) read back before it replaces the old one.
+      std::vector<std::string> names;
+      for (const auto& r : results) names.push_back(r.name);
+      io::publish_h5(
+          (dir / "results.h5").string(),
+          [&](io::H5File& f) {
+            io::write_case_results(f, c.title, c.file, *analysis.mach_stage(c.conditions.front().mach).panels, results);
+            if (flex) io::write_structure(f, flex->assembled, flex->modes, {&flex->free_free, "free-free (mean axes)"});
+          },
+          [&](const std::string& tmp) { io::verify_case_results(tmp, names, flex != nullptr); });
       if (flex) {
+        io::write_structure_xdmf((dir / "structure.xdmf").string(), "results.h5", flex->assembled, flex->modes);
         report = io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp) + "\n" + report;
       }
       summary = nlohmann::json{{"conditions", summary}};
       if (flex) summary["structure"] = io::structure_json(c.structure->source, flex->assembled, flex->modes, flex->clamp);
-      std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
-      std::ofstream(dir / "report.txt") << report;
+      io::publish_text((dir / "summary.json").string(), summary.dump(2) + "\n",
+                       [](const std::string& tmp) { [[maybe_unused]] const auto back = nlohmann::json::parse(std::ifstream(tmp)); });
+      io::publish_text((dir / "report.txt").string(), report);
       std::cout << report;
       std::cout << "flexstab: wrote " << (dir / "results.h5").string() << (flex ? ", structure.xdmf" : "")
                 << ", summary.json, report.txt\n";

@@ -15,6 +15,7 @@
 #include "flexstab/analysis/dynamic_stability.hpp"
 #include "flexstab/config/derivative_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/io/atomic_file.hpp"
 
 namespace flexstab::drivers {
 
@@ -241,10 +242,7 @@ void add_stability_command(CLI::App& app, Action& action) {
       const auto d = config::read_derivative_set(args->file);
       const auto r = analysis::dynamic_stability(d.input);
       if (!args->json.empty()) {
-        std::ofstream out(args->json);
-        if (!out) throw InputError(args->json, 0, "--json", "a writable file", "cannot open it");
-        out << result_json(d, r).dump(2) << "\n";
-        if (!out) throw InputError(args->json, 0, "--json", "a writable file", "write failed");
+        io::publish_text(args->json, result_json(d, r).dump(2) + "\n");
       }
       std::cout << report(d, r);
       return 0;

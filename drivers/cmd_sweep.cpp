@@ -110,19 +110,23 @@ std::vector<nlohmann::json> solve_mach(const config::CaseInput& c, const std::ve
 /// Run `io` on rank 0 only (the file is rank 0's), then let every rank know whether it
 /// failed, so that an I/O error stops all ranks with the same message instead of leaving
 /// the others waiting in the next collective.
+/// A file-system failure stays an IoError on every rank (exit status 5).
 template <class F>
 void rank0_then_share(const parallel::Communicator& world, F&& io) {
-  std::string error;
+  nlohmann::json error;
   if (world.rank() == 0) {
     try {
       io();
+    } catch (const IoError& e) {
+      error = {{"path", e.path()}, {"cause", e.cause()}};
     } catch (const std::exception& e) {
-      error = e.what();
-      if (error.empty()) error = "unknown error";
+      error = {{"what", std::string(e.what()).empty() ? "unknown error" : e.what()}};
     }
   }
-  error = parallel::broadcast_string(world, error);
-  if (!error.empty()) throw std::runtime_error("sweep file: " + error);
+  const auto shared = nlohmann::json::parse(parallel::broadcast_string(world, error.dump()));
+  if (shared.is_null()) return;
+  if (shared.contains("path")) throw IoError(shared["path"], shared["cause"]);
+  throw std::runtime_error("sweep file: " + shared["what"].get<std::string>());
 }
 
 }  // namespace

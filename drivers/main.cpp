@@ -1,7 +1,9 @@
 // The flexstab command line. Thin: parse, call the library, print. Errors are caught here,
-// once, printed as one message, and turned into a non-zero exit status. Runs inside one MPI
+// once, printed as one message, and turned into a non-zero exit status (the table is in
+// docs/architecture.md, "Exit status"). Runs inside one MPI
 // session: with several ranks every rank computes its share, rank 0 prints.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "drivers/commands.hpp"
@@ -42,6 +44,12 @@ int main(int argc, char** argv) {
   } catch (const flexstab::AnalysisError& e) {
     if (world.rank() == 0) std::cerr << "flexstab: analysis error: " << e.what() << "\n";
     return 3;
+  } catch (const flexstab::IoError& e) {
+    if (world.rank() == 0) std::cerr << "flexstab: file error: " << e.what() << "\n";
+    return 5;
+  } catch (const std::filesystem::filesystem_error& e) {
+    if (world.rank() == 0) std::cerr << "flexstab: file error: " << e.what() << "\n";
+    return 5;
   } catch (const std::exception& e) {
     std::cerr << "flexstab: error: " << e.what() << "\n";
     return 1;

@@ -235,6 +235,40 @@ TEST(RunCommand, FlexibleTransportGivesTrimmedRigidAndStaticElasticColumns) {
   H5Fclose(f);
 }
 
+TEST(RunCommand, AFileSizeLimitExitsFiveAndKeepsThePreviousResults) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: a complete earlier run of the case.
+  const fs::path dir = fresh_dir("flexstab-run-efbig");
+  const std::string yaml = straight_wing("  - {name: slow, mach: 0.3, alpha: 1.0, dynamic_pressure: 500}\n");
+  ASSERT_EQ(run_case(dir, yaml).status, 0);
+  auto bytes = [&](const char* name) {
+    std::ifstream in(dir / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string h5 = bytes("results.h5"), summary = bytes("summary.json"), report = bytes("report.txt");
+  ASSERT_GT(h5.size(), 8192u);
+  // Act: the same run with files limited to 8 KiB (write(2) fails with EFBIG, as it fails
+  // with ENOSPC on a full disk; SIGXFSZ ignored so that the process sees the error). Open
+  // MPI's PMIx keeps its data store in files larger than that: its hash store instead.
+  const std::string cmd = "PMIX_MCA_gds=hash bash -c \"trap '' XFSZ; ulimit -f 8; exec " +
+                          std::string(std::getenv("FLEXSTAB_EXE")) +
+                          " run " + (dir / "case.yaml").string() + "\" > " + (dir / "../efbig-out.txt").string() +
+                          " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(dir / "../efbig-out.txt");
+  const std::string out(std::istreambuf_iterator<char>(in), {});
+  // Assert: exit 5 with one line naming the file and the cause; the old files untouched.
+  EXPECT_EQ(WEXITSTATUS(rc), 5) << out;
+  EXPECT_NE(out.find("flexstab: file error: " + (dir / "results.h5").string()), std::string::npos) << out;
+  EXPECT_NE(out.find("File too large"), std::string::npos) << out;
+  EXPECT_EQ(out.find("HDF5-DIAG"), std::string::npos) << out;
+  EXPECT_EQ(bytes("results.h5"), h5);
+  EXPECT_EQ(bytes("summary.json"), summary);
+  EXPECT_EQ(bytes("report.txt"), report);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
 TEST(RunCommand, ConditionBeyondDivergenceIsRefusedWithTheDivergencePressure) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Strip theory (Hodges & Pierce eq. 4.55) puts q_D near pi^2 GJ / (4 l^2 e c a) =

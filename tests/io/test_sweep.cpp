@@ -188,3 +188,32 @@ TEST(Sweep, AltitudeAndCgAxesGiveTrimmedElasticColumnsPerCase) {
   };
   EXPECT_GT(gap(cases[1]), 1.5 * gap(cases[0]));
 }
+
+TEST(Sweep, AFileSizeLimitExitsFiveAndKeepsTheRoundsAlreadyPublished) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: the 12-case sweep, files limited to 40 KiB: the first Mach number's four cases
+  // (about 32 kB) fit, the file with the second round's does not. SIGXFSZ ignored, so write(2)
+  // fails with EFBIG as it fails with ENOSPC on a full disk; PMIx's hash store (its default
+  // keeps files larger than the limit).
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-efbig";
+  fs::remove_all(dir);
+  const auto yaml = write_case(dir, "s.h5");
+  // Act
+  const std::string cmd = "PMIX_MCA_gds=hash bash -c \"trap '' XFSZ; ulimit -f 40; exec " +
+                          std::string(std::getenv("FLEXSTAB_EXE")) + " sweep " + yaml.string() + "\" > " +
+                          (dir / "log.txt").string() + " 2>&1";
+  const int rc = WEXITSTATUS(std::system(cmd.c_str()));
+  std::ifstream in(dir / "log.txt");
+  const std::string log(std::istreambuf_iterator<char>(in), {});
+  // Assert: exit 5, one line naming the file and the cause; the file published before is
+  // whole (it opens and holds the first round), and no temporary file is left.
+  EXPECT_EQ(rc, 5) << log;
+  EXPECT_NE(log.find("flexstab: file error: " + (dir / "s.h5").string()), std::string::npos) << log;
+  EXPECT_NE(log.find("File too large"), std::string::npos) << log;
+  ASSERT_TRUE(fs::exists(dir / "s.h5")) << log;
+  const auto cases = flexstab::io::read_cases((dir / "s.h5").string());
+  EXPECT_EQ(cases.size(), 4u);
+  for (const auto& c : cases) EXPECT_EQ(c["mach"].get<double>(), 0.4);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}

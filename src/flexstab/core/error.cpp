@@ -20,4 +20,7 @@ InputError::InputError(std::string file, int line, std::string field, std::strin
       field_(std::move(field)),
       line_(line) {}
 
+IoError::IoError(std::string path, std::string cause)
+    : std::runtime_error(path + ": " + cause), path_(std::move(path)), cause_(std::move(cause)) {}
+
 }  // namespace flexstab

@@ -27,4 +27,17 @@ class AnalysisError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A file that cannot be written, read back or published (disk full, file too large, no
+/// permission, an I/O error): the file and the cause, in one line. The previous complete
+/// file of that name, if any, is left in place (io/atomic_file.hpp).
+class IoError : public std::runtime_error {
+ public:
+  IoError(std::string path, std::string cause);
+  const std::string& path() const { return path_; }
+  const std::string& cause() const { return cause_; }
+
+ private:
+  std::string path_, cause_;
+};
+
 }  // namespace flexstab

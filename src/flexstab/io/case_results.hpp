@@ -7,6 +7,7 @@
 
 #include "flexstab/aero/forces.hpp"
 #include "flexstab/analysis/flight_analysis.hpp"
+#include "flexstab/io/hdf5_file.hpp"
 
 namespace flexstab::io {
 
@@ -26,7 +27,15 @@ struct ConditionResult {
   Eigen::VectorXd deflection_free_free, deflection_fixed_free;
 };
 
-void write_case_results(const std::string& path, const std::string& title, const std::string& case_file,
+/// Writes the geometry and every condition into `file` (results.h5's layout, docs/output.md);
+/// the caller publishes it (publish_h5). std::runtime_error on HDF5 failures.
+void write_case_results(H5Group& file, const std::string& title, const std::string& case_file,
                         const geometry::PanelSet& panels, const std::vector<ConditionResult>& results);
+
+/// Reads `path` back: the file opens, and holds /geometry/panels and a group under
+/// /conditions for each name (and /structure when `with_structure`). std::runtime_error
+/// naming what is missing. Run on the temporary file before it is published.
+void verify_case_results(const std::string& path, const std::vector<std::string>& condition_names,
+                         bool with_structure);
 
 }  // namespace flexstab::io

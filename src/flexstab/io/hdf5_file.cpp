@@ -5,15 +5,45 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "flexstab/core/error.hpp"
+#include "flexstab/io/atomic_file.hpp"
+
 namespace flexstab::io {
 
 namespace {
+// The innermost description on HDF5's error stack (the system call's message when there is
+// one), then the stack cleared; "" when empty.
+std::string hdf5_cause() {
+  std::string innermost;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
+           [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
+             if (n == 0 && e->desc) *static_cast<std::string*>(data) = e->desc;
+             return 0;
+           },
+           &innermost);
+  H5Eclear2(H5E_DEFAULT);
+  // A failed system call is described as "..., errno = 27, error message = 'File too
+  // large', ...": the system's message is the cause.
+  const std::string key = "error message = '";
+  const auto at = innermost.find(key);
+  if (at != std::string::npos) {
+    const auto end = innermost.find('\'', at + key.size());
+    if (end != std::string::npos) innermost = innermost.substr(at + key.size(), end - at - key.size());
+  }
+  return innermost.empty() ? "" : ": " + innermost;
+}
+[[noreturn]] void fail(const std::string& what) { throw std::runtime_error("HDF5: cannot " + what + hdf5_cause()); }
 hid_t check(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (id < 0) fail(what);
   return id;
 }
 void check(herr_t status, const std::string& what, int) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (status < 0) fail(what);
+}
+// Once per process, before the first file: failures are reported by exception, not printed.
+void quiet_errors() {
+  static const bool done = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();
+  (void)done;
 }
 
 void write_dataset(hid_t loc, const std::string& name, hid_t type, int rank, const hsize_t* dims,
@@ -22,21 +52,23 @@ void write_dataset(hid_t loc, const std::string& name, hid_t type, int rank, con
   const hid_t set = H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0) {
     H5Sclose(space);
-    throw std::runtime_error("HDF5: cannot create dataset " + name);
+    fail("create dataset " + name);
   }
   const herr_t st = H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  const std::string cause = st < 0 ? hdf5_cause() : "";  // before the next call clears the stack
   H5Dclose(set);
   H5Sclose(space);
-  check(st, "write dataset " + name, 0);
+  if (st < 0) throw std::runtime_error("HDF5: cannot write dataset " + name + cause);
 }
 
 void write_scalar_attribute(hid_t loc, const std::string& name, hid_t type, const void* value) {
   const hid_t space = check(H5Screate(H5S_SCALAR), "create dataspace for attribute " + name);
   const hid_t a = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
   const herr_t st = a >= 0 ? H5Awrite(a, type, value) : -1;
+  const std::string cause = st < 0 ? hdf5_cause() : "";
   if (a >= 0) H5Aclose(a);
   H5Sclose(space);
-  check(st, "write attribute " + name, 0);
+  if (st < 0) throw std::runtime_error("HDF5: cannot write attribute " + name + cause);
 }
 }  // namespace
 
@@ -50,15 +82,82 @@ H5Group::~H5Group() {
 }
 
 H5File H5File::create(const std::string& path) {
-  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("HDF5: cannot create " + path);
-  return H5File(f);
+  quiet_errors();
+  return H5File(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path));
 }
 
 H5File H5File::open(const std::string& path) {
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("HDF5: cannot open " + path);
-  return H5File(f);
+  quiet_errors();
+  return H5File(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open " + path));
+}
+
+H5File H5File::open_read_only(const std::string& path) {
+  quiet_errors();
+  return H5File(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path + " for reading"));
+}
+
+namespace {
+// File access through the core (memory) driver, grown in 1 MiB steps, never written back.
+hid_t core_access() {
+  const hid_t fapl = check(H5Pcreate(H5P_FILE_ACCESS), "create file access properties");
+  if (H5Pset_fapl_core(fapl, 1 << 20, 0) < 0) {
+    H5Pclose(fapl);
+    fail("select the in-memory driver");
+  }
+  return fapl;
+}
+}  // namespace
+
+H5File H5File::create_in_memory() {
+  quiet_errors();
+  const hid_t fapl = core_access();
+  const hid_t f = H5Fcreate("flexstab-in-memory.h5", H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  return H5File(check(f, "create an in-memory file"));
+}
+
+H5File H5File::load_in_memory(const std::string& path) {
+  quiet_errors();
+  const hid_t fapl = core_access();
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+  H5Pclose(fapl);
+  return H5File(check(f, "read " + path + " into memory"));
+}
+
+std::string H5File::image() {
+  check(H5Fflush(id_, H5F_SCOPE_GLOBAL), "flush the in-memory file", 0);
+  const ssize_t n = H5Fget_file_image(id_, nullptr, 0);
+  if (n < 0) fail("size the file image");
+  std::string bytes(static_cast<std::size_t>(n), '\0');
+  if (H5Fget_file_image(id_, bytes.data(), bytes.size()) != n) fail("copy the file image");
+  return bytes;
+}
+
+void publish_h5(const std::string& path, const std::function<void(H5File&)>& fill,
+                const std::function<void(const std::string&)>& check_back, bool extend) {
+  std::string bytes;
+  try {
+    H5File f = extend ? H5File::load_in_memory(path) : H5File::create_in_memory();
+    fill(f);
+    bytes = f.image();
+    f.close();
+  } catch (const InputError&) {
+    throw;
+  } catch (const AnalysisError&) {
+    throw;
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw IoError(path, e.what());
+  }
+  publish_text(path, bytes, check_back);
+}
+
+void H5File::close() {
+  if (id_ < 0) return;
+  const herr_t st = H5Fclose(id_);
+  id_ = -1;
+  check(st, "close (write out) the file", 0);
 }
 
 bool H5Group::has(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
@@ -194,10 +293,11 @@ void H5Group::attribute(const std::string& name, const std::string& v) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t a = H5Acreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
   const herr_t st = a >= 0 ? H5Awrite(a, type, v.c_str()) : -1;
+  const std::string cause = st < 0 ? hdf5_cause() : "";
   if (a >= 0) H5Aclose(a);
   H5Sclose(space);
   H5Tclose(type);
-  check(st, "write attribute " + name, 0);
+  if (st < 0) throw std::runtime_error("HDF5: cannot write attribute " + name + cause);
 }
 
 }  // namespace flexstab::io

@@ -1,7 +1,10 @@
 // Small RAII wrappers over the HDF5 C API: a file, groups, datasets and attributes.
-// No raw hid_t leaves this room.
+// No raw hid_t leaves this room. HDF5's own error printing is switched off: a failure is a
+// std::runtime_error whose text ends with the innermost message of HDF5's error stack.
+// Result files are built in memory and published whole by publish_h5.
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,9 +50,29 @@ class H5File : public H5Group {
   static H5File create(const std::string& path);
   /// Open an existing file for reading and writing.
   static H5File open(const std::string& path);
+  /// Open an existing file for reading only.
+  static H5File open_read_only(const std::string& path);
+  /// A file held in memory only (HDF5's core driver, no backing store): nothing touches
+  /// the disk until image() is published (publish_h5).
+  static H5File create_in_memory();
+  /// An existing file read into memory; changes stay in memory.
+  static H5File load_in_memory(const std::string& path);
+  /// The bytes of the whole file as it stands (flushed first).
+  std::string image();
+  /// Close now, reporting what the destructor cannot (std::runtime_error).
+  void close();
 
  private:
   explicit H5File(long long id) : H5Group(id) {}
 };
+
+/// An HDF5 file published whole (io/atomic_file.hpp): built in memory (from the existing
+/// file at `path` when `extend`, else empty) by `fill`, its image written to a temporary
+/// file with every write checked, read back, `check(temp_path)` run, renamed over `path`.
+/// HDF5 itself never writes to disk, so a full disk is one IoError naming `path` and the
+/// cause, never a half-written file or a failure inside HDF5. std::exceptions from `fill`
+/// other than InputError/AnalysisError become IoError.
+void publish_h5(const std::string& path, const std::function<void(H5File&)>& fill,
+                const std::function<void(const std::string&)>& check = {}, bool extend = false);
 
 }  // namespace flexstab::io

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/io/atomic_file.hpp"
 #include "flexstab/structure/mass_properties.hpp"
 
 namespace flexstab::io {
@@ -166,18 +167,12 @@ void write_structure_xdmf(const std::string& xdmf_path, const std::string& h5_re
   x << "    </Grid>\n"
     << "  </Domain>\n"
     << "</Xdmf>\n";
-  std::ofstream out(xdmf_path);
-  out << x.str();
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + xdmf_path);
+  publish_text(xdmf_path, x.str());
 }
 
 void write_structure_results(const std::string& h5_path, const std::string& xdmf_path, const AssembledModel& a,
                              const NormalModes& modes, const FlexibilityOutput& flexibility) {
-  {
-    H5File f = fs::exists(h5_path) ? H5File::open(h5_path) : H5File::create(h5_path);
-    write_structure(f, a, modes, flexibility);
-  }
+  publish_h5(h5_path, [&](H5File& f) { write_structure(f, a, modes, flexibility); }, {}, fs::exists(h5_path));
   const fs::path h5 = fs::absolute(h5_path).lexically_normal();
   const fs::path dir = fs::absolute(xdmf_path).lexically_normal().parent_path();
   write_structure_xdmf(xdmf_path, h5.lexically_relative(dir).generic_string(), a, modes);

@@ -39,14 +39,15 @@ void write_structure(H5Group& parent, const structure::AssembledModel& model, co
 /// The XDMF 3 file for the group written by write_structure. `h5_reference` is the HDF5
 /// file as the XDMF names it (relative to the XDMF's folder: normally the bare file name,
 /// so the pair can be moved together); `group` the absolute path of the structure group in
-/// it. std::runtime_error if the file cannot be written.
+/// it. Published whole (io/atomic_file.hpp): IoError if it cannot be written.
 void write_structure_xdmf(const std::string& xdmf_path, const std::string& h5_reference,
                           const structure::AssembledModel& model, const structure::NormalModes& modes,
                           const std::string& group = "/structure");
 
-/// Both: adds /structure to `h5_path` (created if absent, otherwise opened and extended)
-/// and writes `xdmf_path` referring to it by its path relative to the XDMF's folder (the
-/// bare file name when they sit side by side, as results.h5 and structure.xdmf do).
+/// Both: adds /structure to `h5_path` (created if absent, otherwise extended; published
+/// whole, publish_h5), then `xdmf_path` (published whole) referring to it by its path
+/// relative to the XDMF's folder (the bare file name when they sit side by side, as
+/// results.h5 and structure.xdmf do).
 void write_structure_results(const std::string& h5_path, const std::string& xdmf_path,
                              const structure::AssembledModel& model, const structure::NormalModes& modes,
                              const FlexibilityOutput& flexibility = {});
