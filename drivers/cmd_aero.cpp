@@ -2,6 +2,7 @@
 // as a table, JSON or AVL's stability-derivative layout; with --error-estimate the same
 // analysis at half and a quarter of the panel counts gives the Richardson-extrapolated
 // values and the estimated error of this paneling (analysis/error_estimate.hpp).
+#include <cmath>
 #include <iostream>
 
 #include "drivers/commands.hpp"
@@ -75,6 +76,14 @@ void add_aero_command(CLI::App& app, Action& action) {
     action = [args]() {
       const std::string format = output_format(*args);
       if (!(args->refine > 0)) throw InputError("--refine", 0, "refine", "a positive factor", std::to_string(args->refine));
+      for (const auto& [name, v] : {std::pair{"--alpha", args->alpha}, {"--beta", args->beta}, {"--p", args->p},
+                                    {"--q", args->q}, {"--r", args->r}})
+        if (!std::isfinite(v)) throw InputError(name, 0, std::string(name).substr(2), "a finite number", std::to_string(v));
+      for (const auto& [name, v] : {std::pair{"--alpha", args->alpha}, {"--beta", args->beta}})
+        if (std::abs(v) > config::kLinearTheoryAngleDeg)
+          std::cerr << "flexstab: warning: " << name << " " << v << " deg is beyond " << config::kLinearTheoryAngleDeg
+                    << " deg, where linearized potential flow is out of its depth: the results are its linear "
+                       "extrapolation\n";
       const auto geo = args->geometry.load();
       const double mach = args->geometry.mach_of(geo);
       config::CaseInput c = args->geometry.case_of(geo);

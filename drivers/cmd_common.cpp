@@ -16,9 +16,9 @@ config::AvlGeometry load_geometry(const std::string& path, bool skip_bodies) {
   return geo;
 }
 
-double command_mach(double option, const config::AvlGeometry& geo) {
-  const double mach = option >= 0 ? option : geo.mach;
-  config::check_mach(mach, option >= 0 ? "--mach" : geo.file + ": Mach");
+double command_mach(const std::optional<double>& option, const config::AvlGeometry& geo) {
+  const double mach = option ? *option : geo.mach;
+  config::check_mach(mach, option ? "--mach" : geo.file + ": Mach");
   return mach;
 }
 
@@ -47,6 +47,13 @@ config::CaseInput GeometryOptions::case_of(const config::AvlGeometry& geo) const
   c.forces = linear_forces ? aero::ForceModel::linear : *named;
   c.strip_matching = !no_strip_matching;
   return c;
+}
+
+void print_case_warnings(const config::CaseInput& c) {
+  for (const auto& w : c.geometry.warnings) std::cerr << "flexstab: warning: " << w << "\n";
+  if (c.structure)
+    for (const auto& w : c.structure->warnings) std::cerr << "flexstab: warning: structure: " << w << "\n";
+  for (const auto& w : c.warnings) std::cerr << "flexstab: warning: " << w << "\n";
 }
 
 void print_paneling_notes(const geometry::PanelSet& ps) {

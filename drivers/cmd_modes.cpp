@@ -31,7 +31,7 @@ void add_modes_command(CLI::App& app, Action& action) {
       const auto c = config::read_case(a->file);
       if (!c.structure)
         throw InputError(a->file, 0, "structure", "a structure: block (flexstab modes analyses it alone)", "none");
-      for (const auto& w : c.structure->warnings) std::cerr << "flexstab: warning: structure: " << w << "\n";
+      print_case_warnings(c);
       const auto flex = pipeline::structure_stage(*c.structure);
       const auto dir = std::filesystem::path(c.output_directory);
       io::make_directories(dir.string());

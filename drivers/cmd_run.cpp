@@ -37,9 +37,7 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->callback([&action, file] {
     action = [file]() {
       const auto c = config::read_case(*file);
-      for (const auto& w : c.geometry.warnings) std::cerr << "flexstab: warning: " << w << "\n";
-      if (c.structure)
-        for (const auto& w : c.structure->warnings) std::cerr << "flexstab: warning: structure: " << w << "\n";
+      print_case_warnings(c);
       pipeline::CasePipeline analysis(c, nullptr, print_paneling_notes);
       const pipeline::FlexibleStructure* flex = analysis.structure();
       std::unique_ptr<pipeline::CaseErrorEstimate> estimates;

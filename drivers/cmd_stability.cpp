@@ -240,6 +240,7 @@ void add_stability_command(CLI::App& app, Action& action) {
   cmd->callback([&action, args] {
     action = [args]() {
       const auto d = config::read_derivative_set(args->file);
+      for (const auto& w : d.warnings) std::cerr << "flexstab: warning: " << w << "\n";
       const auto r = analysis::dynamic_stability(d.input);
       if (!args->json.empty()) {
         io::publish_text(args->json, result_json(d, r).dump(2) + "\n");

@@ -145,8 +145,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
     action = [a]() {
       const auto world = parallel::Communicator::world();
       const auto c = config::read_case(a->file);
-      if (world.rank() == 0)
-        for (const auto& w : c.geometry.warnings) std::cerr << "flexstab: warning: " << w << "\n";
+      if (world.rank() == 0) print_case_warnings(c);
       if (world.rank() == 0 && c.error_estimate)
         std::cerr << "flexstab: warning: " << c.file
                   << ": paneling.error_estimate is honoured by `flexstab run` only; the sweep has no estimates\n";

@@ -2,6 +2,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <memory>
@@ -19,7 +20,7 @@ using Action = std::function<int()>;
 /// --mach, --skip-bodies, the force model (--forces, --linear-forces) and --no-strip-matching.
 struct GeometryOptions {
   std::string geometry;
-  double mach = -1;
+  std::optional<double> mach;  ///< --mach, when given
   bool skip_bodies = false, linear_forces = false, no_strip_matching = false;
   std::string forces = "vortex";
 
@@ -33,9 +34,12 @@ struct GeometryOptions {
 
 /// Read an AVL geometry for a command, printing its warnings.
 config::AvlGeometry load_geometry(const std::string& path, bool skip_bodies);
-/// The Mach number of a command: --mach when given (>= 0), else the geometry file's; checked.
-double command_mach(double option, const config::AvlGeometry& geometry);
+/// The Mach number of a command: --mach when given, else the geometry file's; checked
+/// (a negative or non-finite --mach is an input error, never replaced by the file's).
+double command_mach(const std::optional<double>& option, const config::AvlGeometry& geometry);
 
+/// Every warning of a case (geometry, structure, the case file itself) on stderr.
+void print_case_warnings(const config::CaseInput& c);
 /// Print a panel set's strip-matching notes (info) and paneling warnings to stderr, each once.
 void print_paneling_notes(const geometry::PanelSet& ps);
 

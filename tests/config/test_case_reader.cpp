@@ -289,3 +289,93 @@ TEST(CommandLine, StripMatchingInfoLinesAndOptOut) {
   // Once, although the panels are built at each Mach number.
   EXPECT_EQ(run_off.find(warn), run_off.rfind(warn)) << run_off;
 }
+
+// Issue 11: input that used to be accepted without a word.
+TEST(CaseReader, AKeyGivenTwiceIsRefusedNamingBothLines) {
+  // YAML 1.2 sec. 3.2.1.1: keys of a mapping are unique; yaml-cpp would answer the first.
+  const auto path = write_case("dup.yaml", replace(kInline, "    alpha: 2.5\n", "    alpha: 2.5\n    alpha: 4.0\n"));
+  try {
+    config::read_case(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 19);
+    EXPECT_NE(std::string(e.what()).find("conditions[0].alpha"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("first on line 18"), std::string::npos) << e.what();
+  }
+  expect_error(std::string(kInline) + "title: again\n", "title", 22);
+}
+
+TEST(CaseReader, AMissingTopLevelKeyNamesTheFileAndLine) {
+  // Not yaml-cpp's "invalid node" with no file or line.
+  expect_error("title: no geometry\n", "case.geometry", 1);
+  expect_error("title: t\ngeometry: nowhere.avl\n", "geometry", 2);
+}
+
+namespace {
+const char* kMassed = R"(geometry:
+  sref: 4.0
+  cref: 1.0
+  bref: 4.0
+  ref: [0.25, 0, 0]
+  surfaces:
+    - name: wing
+      nchord: 2
+      yduplicate: 0.0
+      sections:
+        - {xle: [0, 0, 0], chord: 1.0, nspan: 2}
+        - {xle: [0, 2, 0], chord: 1.0}
+mass:
+  mass: 100
+  cg: [0.25, 0, 0]
+  inertia: {Ixx: 30, Iyy: 10, Izz: IZZ}
+conditions:
+  - {name: a, mach: 0.3}
+)";
+}  // namespace
+
+TEST(CaseReader, PrincipalMomentsMustObeyTheTriangleInequality) {
+  // I1 + I2 >= I3 for any mass distribution; a planar one (all mass in z = 0) has
+  // Izz = Ixx + Iyy exactly and must pass at the relative tolerance 1e-6.
+  expect_error(replace(kMassed, "IZZ", "45"), "inertia", 16);
+  EXPECT_NO_THROW(config::read_case(write_case("planar.yaml", replace(kMassed, "IZZ", "40"))));
+  EXPECT_NO_THROW(config::read_case(write_case("planar2.yaml", replace(kMassed, "IZZ", "40.00001"))));
+}
+
+TEST(CaseReader, AnglesBeyondFifteenDegreesWarnWithTheirLine) {
+  // Linear theory beyond |alpha|, |beta| = 15 deg: accepted, said (config::kLinearTheoryAngleDeg).
+  const auto c = config::read_case(write_case("steep.yaml", replace(kInline, "alpha: 2.5", "alpha: 20")));
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("steep.yaml:18: case.conditions[0].alpha: alpha 20 deg is beyond 15 deg"),
+            std::string::npos)
+      << c.warnings[0];
+  EXPECT_TRUE(config::read_case(write_case("mild.yaml", replace(kInline, "alpha: 2.5", "alpha: 15"))).warnings.empty());
+  const std::string sweep = replace(kInline, "conditions:", "sweep: {mach: [0.3], beta: [0, -16]}\nconditions:");
+  const auto s = config::read_case(write_case("sweep_beta.yaml", sweep));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("beta -16 deg"), std::string::npos) << s.warnings[0];
+}
+
+TEST(CaseReader, AnOutputDirectoryOutsideTheCaseFolderWarns) {
+  const auto inside = config::read_case(write_case("out_in.yaml", std::string(kInline) + "output: {directory: results}\n"));
+  EXPECT_TRUE(inside.warnings.empty());
+  const auto outside = config::read_case(write_case("out_up.yaml", std::string(kInline) + "output: {directory: ../elsewhere}\n"));
+  ASSERT_EQ(outside.warnings.size(), 1u);
+  EXPECT_NE(outside.warnings[0].find("out_up.yaml:22: output.directory"), std::string::npos) << outside.warnings[0];
+  EXPECT_NE(outside.warnings[0].find("outside the case file's folder"), std::string::npos) << outside.warnings[0];
+}
+
+TEST(CommandLine, NegativeOrNonFiniteMachIsRefusedNotReplacedByTheFilesMach) {
+  const std::string exe = std::getenv("FLEXSTAB_EXE") ? std::getenv("FLEXSTAB_EXE") : "";
+  if (exe.empty()) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  const std::string geo = std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl";
+  const std::string out = (fs::temp_directory_path() / "flexstab-cli-mach.txt").string();
+  for (const std::string m : {"-0.5", "nan", "inf"}) {
+    const int rc = std::system((exe + " aero " + geo + " --mach=" + m + " > " + out + " 2>&1").c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << m;
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find("flexstab: input error: --mach: Mach: expected a number >= 0"), std::string::npos) << text;
+  }
+  const int rc = std::system((exe + " aero " + geo + " --alpha nan > " + out + " 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+}

@@ -134,6 +134,30 @@ TEST(StabilityCommand, FootSlugUnitsAndQuasiStaticSet) {
   EXPECT_EQ(r2.output.find("CL_alphadot"), std::string::npos) << r2.output;
 }
 
+TEST(StabilityCommand, ALiftCoefficientFarFromWeightOverQSWarns) {
+  // Steady flight has CL = W cos(gamma) / (q S); the 747 set's 0.654 is that (no warning);
+  // 0.854 (+31%) is accepted with a warning naming the line (config::kSteadyLiftTolerance).
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  std::ifstream in(example());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const CommandRun good = run(example());
+  EXPECT_EQ(good.status, 0);
+  EXPECT_EQ(good.output.find("warning"), std::string::npos) << good.output;
+  const auto pos = text.find("  CL: 0.654");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 11, "  CL: 0.854");
+  const fs::path f = work_dir() / "cl_off.yaml";
+  std::ofstream(f) << text;
+  const CommandRun r = run(f.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos) + 1, '\n'));
+  EXPECT_NE(r.output.find("flexstab: warning: " + f.string() + ":" + std::to_string(line) + ": derivatives.CL: CL 0.854 is +31% from"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(StabilityCommand, BadInputNamesTheLineAndField) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   std::ifstream in(example());

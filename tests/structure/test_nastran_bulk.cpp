@@ -281,6 +281,25 @@ TEST(NastranBulk, RefusedFeaturesAreInputErrors) {
   EXPECT_THROW(parse_nastran_bulk(base + "CBAR,1,1,1,2,1.,0.,0.\n", "v along the bar"), InputError);
 }
 
+TEST(NastranBulk, PoissonsRatioOutsideItsStableRangeIsRefused) {
+  // An isotropic material needs -1 < nu <= 0.5 (positive definite elasticity), given on the
+  // card or implied by E = 2 (1 + nu) G (QRG MAT1 remarks). Issue 11: accepted before.
+  const std::string grids = "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n";
+  const std::string rest = "PBAR,1,1,0.01,2.0E-5,8.0E-5,5.0E-5\nCBAR,1,1,1,2,0.,0.,1.\n";
+  for (const std::string mat : {"MAT1,1,7.0E10,,0.6,2700.\n", "MAT1,1,7.0E10,,-1.0,2700.\n",
+                                "MAT1,1,7.0E10,1.0E10,,2700.\n"}) {
+    try {
+      parse_nastran_bulk(grids + mat + rest, "mat deck");
+      FAIL() << "expected InputError for " << mat;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 3) << mat;
+      EXPECT_NE(std::string(e.what()).find("Poisson's ratio"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(parse_nastran_bulk(grids + "MAT1,1,7.0E10,,0.5,2700.\n" + rest, "incompressible"));
+  EXPECT_NO_THROW(parse_nastran_bulk(grids + "MAT1,1,7.0E10,2.6E10,,2700.\n" + rest, "nu 0.346 implied"));
+}
+
 TEST(NastranBulk, Spc1ThruAndSuportAreRecorded) {
   // Arrange: SPC1 over grids 1 THRU 3 of a deck with grids 1, 2, 4, 5 (3 absent: dropped,
   // QRG SPC1 THRU), a SUPORT on grid 5.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <map>
 #include <set>
 
 #include "flexstab/config/avl_reader.hpp"
@@ -16,6 +17,12 @@
 namespace flexstab::config {
 
 namespace {
+
+void warn_angle(CaseInput& c, const Node& n, const std::string& axis, double deg) {
+  c.warnings.push_back(fmt::format("{}:{}: {}: {} {} deg is beyond {} deg, where linearized potential flow (small "
+                                   "disturbances, attached flow) is out of its depth: the results are its linear "
+                                   "extrapolation", c.file, n.line(), n.path, axis, deg, kLinearTheoryAngleDeg));
+}
 
 namespace fs = std::filesystem;
 
@@ -141,6 +148,12 @@ void expand_sweep(const Node& sw, CaseInput& c, std::set<std::string>& names) {
   const char* axes[] = {"alpha", "beta", "p", "q", "r"};
   std::vector<std::vector<double>> lists;
   for (const char* a : axes) lists.push_back(sw.has(a) ? number_list(sw[a]) : std::vector<double>{0.0});
+  for (int k = 0; k < 2; ++k)  // alpha, beta
+    for (double v : lists[static_cast<std::size_t>(k)])
+      if (std::abs(v) > kLinearTheoryAngleDeg) {
+        warn_angle(c, sw[axes[k]], axes[k], v);
+        break;
+      }
   std::vector<std::string> control_names;
   if (sw.has("controls")) {
     const Node cs = sw["controls"];
@@ -317,8 +330,13 @@ MassInput read_mass(const Node& m, const core::UnitSystem& u) {
     J(0, 0) = j["Ixx"].number() * s, J(1, 1) = j["Iyy"].number() * s, J(2, 2) = j["Izz"].number() * s;
     // Ixz as the integral of x z dm (geometry or body axes alike); the tensor holds -Ixz.
     J(0, 2) = J(2, 0) = -j.number_or("Ixz", 0.0) * s;
-    if (J.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff() <= 0)
-      j.fail("a positive definite inertia tensor", "one that is not");
+    const Eigen::Vector3d p = J.selfadjointView<Eigen::Lower>().eigenvalues();  // ascending
+    if (p.minCoeff() <= 0) j.fail("a positive definite inertia tensor", "one that is not");
+    // A real mass distribution has principal moments obeying I1 + I2 >= I3 (each is a sum of
+    // two squared distances); a planar one meets it with equality, so a relative tolerance.
+    if (p(0) + p(1) < p(2) * (1.0 - 1e-6))
+      j.fail("principal moments with I1 + I2 >= I3 (a real mass distribution)",
+             fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2", p(0), p(1), p(2)));
     out.inertia = J;
   }
   return out;
@@ -326,14 +344,41 @@ MassInput read_mass(const Node& m, const core::UnitSystem& u) {
 
 }  // namespace
 
+namespace {
+// YAML forbids a key twice in one mapping (YAML 1.2, sec. 3.2.1.1); yaml-cpp keeps both and
+// answers lookups with the first, so the second would be ignored without a word.
+void refuse_duplicate_keys(const std::string& path, const YAML::Node& n, const std::string& where) {
+  if (n.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      const int line = kv.first.Mark().line + 1;
+      const std::string at = where.empty() ? key : where + "." + key;
+      if (kv.first.IsScalar()) {
+        const auto [it, fresh] = seen.emplace(key, line);
+        if (!fresh)
+          throw InputError(path, line, at, "each key once in a mapping",
+                           "'" + key + "' again (first on line " + std::to_string(it->second) + ")");
+      }
+      refuse_duplicate_keys(path, kv.second, at);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) refuse_duplicate_keys(path, n[i], where + "[" + std::to_string(i) + "]");
+  }
+}
+}  // namespace
+
 YAML::Node load_yaml(const std::string& path) {
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path);
+    root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "file", "a readable YAML file", "cannot open it");
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, "YAML", "valid YAML syntax", e.msg);
   }
+  refuse_duplicate_keys(path, root, "");
+  return root;
 }
 
 CaseInput read_case(const std::string& path) {
@@ -437,6 +482,8 @@ CaseInput read_case(const std::string& path) {
     ci.mach = n.has("mach") ? n["mach"].number() : c.geometry.mach;
     ci.alpha_deg = n.number_or("alpha", 0.0);
     ci.beta_deg = n.number_or("beta", 0.0);
+    if (std::abs(ci.alpha_deg) > kLinearTheoryAngleDeg) warn_angle(c, n["alpha"], "alpha", ci.alpha_deg);
+    if (std::abs(ci.beta_deg) > kLinearTheoryAngleDeg) warn_angle(c, n["beta"], "beta", ci.beta_deg);
     ci.phat = n.number_or("p", 0.0);
     ci.qhat = n.number_or("q", 0.0);
     ci.rhat = n.number_or("r", 0.0);
@@ -461,7 +508,16 @@ CaseInput read_case(const std::string& path) {
   if (top.has("output")) {
     const Node o = top["output"];
     o.only({"directory", "file"});
-    if (o.has("directory")) c.output_directory = (base / o["directory"].text()).string();
+    if (o.has("directory")) {
+      c.output_directory = (base / o["directory"].text()).string();
+      // A results folder outside the case's own folder is allowed, but said: a typo in a
+      // relative path (../../) would otherwise write somewhere unexpected without notice.
+      const fs::path rel = fs::weakly_canonical(fs::absolute(c.output_directory))
+                               .lexically_relative(fs::weakly_canonical(fs::absolute(base.empty() ? "." : base)));
+      if (rel.empty() || *rel.begin() == "..")
+        c.warnings.push_back(fmt::format("{}:{}: output.directory: {} lies outside the case file's folder; results are "
+                                         "written there", c.file, o["directory"].line(), c.output_directory));
+    }
     if (o.has("file")) c.sweep_file = (fs::path(c.output_directory) / o["file"].text()).string();
   }
   if (c.sweep_file.empty()) c.sweep_file = (fs::path(c.output_directory) / "sweep.h5").string();

@@ -85,7 +85,14 @@ struct CaseInput {
   std::string output_directory;  ///< resolved against the case file's folder
   std::string sweep_file;        ///< output.file for sweeps (default sweep.h5), resolved
   bool is_sweep = false;         ///< conditions came from a `sweep:` grid
+  /// Accepted but suspicious input, one sentence each with file and line (the drivers print
+  /// them): |alpha| or |beta| beyond kLinearTheoryAngleDeg, an output directory outside the
+  /// case file's folder.
+  std::vector<std::string> warnings;
 };
+
+/// Beyond this incidence (deg) linearized potential flow is out of its depth: a warning.
+inline constexpr double kLinearTheoryAngleDeg = 15.0;
 
 /// Read and validate a case file; InputError with file, line and field on bad input.
 /// A `sweep:` mapping of lists (mach required; alpha, beta, p, q, r, controls: {NAME: list};

@@ -49,14 +49,7 @@ const std::vector<std::string>& derivative_names() {
 }
 
 DerivativeSetInput read_derivative_set(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, 0, "derivative file", "a readable YAML file", "cannot open it");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "YAML", "valid YAML syntax", e.msg);
-  }
+  const YAML::Node root = load_yaml(path);
   DerivativeSetInput out;
   out.file = path;
   const Node top{out.file, root, "derivatives_file", 1, 0};
@@ -202,6 +195,15 @@ DerivativeSetInput read_derivative_set(const std::string& path) {
     d.CL_alphadot = value("CL_alphadot");
     d.Cm_alphadot = value("Cm_alphadot");
     in.longitudinal = d;
+    // The reference flight is steady: CL = W cos(gamma) / (q S). A set whose CL is far from
+    // it describes another flight than the stated weight and speed (a warning, not an error:
+    // thrust lift or a manoeuvre may be meant).
+    const double cw = in.mass.mass * in.flight.g * std::cos(in.flight.gamma) / (out.dynamic_pressure * in.geometry.S);
+    if (std::abs(d.CL - cw) > kSteadyLiftTolerance * cw)
+      out.warnings.push_back(fmt::format(
+          "{}:{}: derivatives.CL: CL {:.4g} is {:+.0f}% from W cos(gamma) / (q S) = {:.4g} (more than {:.0f}%): the "
+          "set does not describe steady flight at the stated weight and speed",
+          out.file, dv["CL"].line(), d.CL, 100.0 * (d.CL / cw - 1.0), cw, 100.0 * kSteadyLiftTolerance));
   }
   if (any_of(kLatRequired, kLatOptional)) {
     require_all(kLatRequired, "lateral");

@@ -25,7 +25,13 @@ struct DerivativeSetInput {
   /// The derivatives as given, in file order, converted to per radian.
   std::vector<std::pair<std::string, double>> derivatives;
   std::vector<std::string> notes;  ///< defaults taken on reading
+  /// Accepted but suspicious input (the command prints them): CL more than
+  /// kSteadyLiftTolerance from W cos(gamma) / (q S).
+  std::vector<std::string> warnings;
 };
+
+/// Relative distance of a derivative set's CL from W cos(gamma) / (q S) beyond which it warns.
+inline constexpr double kSteadyLiftTolerance = 0.2;
 
 /// Read and check a derivative-set YAML file.
 DerivativeSetInput read_derivative_set(const std::string& path);

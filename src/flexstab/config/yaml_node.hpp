@@ -41,7 +41,10 @@ struct Node {
     return node.IsMap() && node[key].IsDefined() && !node[key].IsNull();
   }
   Node operator[](const std::string& key) const {
-    Node child{file, node.IsMap() ? node[key] : YAML::Node(YAML::NodeType::Undefined), path + "." + key,
+    // yaml-cpp answers a missing key with an invalid node whose every query throws
+    // ("invalid node"); an undefined node instead, so that the error names file and line.
+    const bool present = node.IsMap() && node[key].IsDefined();
+    Node child{file, present ? node[key] : YAML::Node(YAML::NodeType::Undefined), path + "." + key,
                key_line > 0 ? key_line : line(), 0};
     if (node.IsMap())
       for (const auto& kv : node)
@@ -112,7 +115,8 @@ struct Node {
   }
 };
 
-/// Load a YAML file; InputError for a missing file or a syntax error.
+/// Load a YAML file; InputError for a missing file, a syntax error, or a key given twice in
+/// one mapping (naming both lines).
 YAML::Node load_yaml(const std::string& path);
 
 }  // namespace flexstab::config

@@ -300,6 +300,13 @@ void read_card(Deck& d, const Card& c) {
     if (hasE && hasG && !hasNu) nu = E / (2.0 * G) - 1.0;
     else if (hasE && hasNu && !hasG) G = E / (2.0 * (1.0 + nu));
     else if (hasG && hasNu && !hasE) E = 2.0 * (1.0 + nu) * G;
+    // An isotropic material is stable only for -1 < nu <= 0.5 (positive definite elasticity;
+    // 0.5 incompressible). Given, or implied by E and G.
+    if (!(nu > -1.0 && nu <= 0.5)) {
+      if (hasNu) c.fail(3, "NU", "Poisson's ratio in (-1, 0.5]", detail::number_text(nu, 6));
+      c.fail(1, "E, G", "E / (2 G) - 1 (Poisson's ratio) in (-1, 0.5]",
+             "E " + detail::number_text(E, 6) + " and G " + detail::number_text(G, 6) + ": nu = " + detail::number_text(nu, 6));
+    }
     d.mats[id] = {E, G, nu, c.real(4, "RHO", 0.0), c.line()};
   } else if (n == "MAT2" || n == "MAT8" || n == "MAT9" || n == "MAT3") {
     if (!c.blank(0)) d.other_mats[c.integer(0, "MID")] = n;
