@@ -8,6 +8,7 @@
 #include <iostream>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <optional>
 
@@ -16,6 +17,8 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/io/atomic_file.hpp"
+#include "flexstab/io/output_lock.hpp"
 #include "flexstab/io/sdss_report.hpp"
 #include "flexstab/io/sweep_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
@@ -149,11 +152,16 @@ void add_sweep_command(CLI::App& app, Action& action) {
       if (world.rank() == 0 && c.error_estimate)
         std::cerr << "flexstab: warning: " << c.file
                   << ": paneling.error_estimate is honoured by `flexstab run` only; the sweep has no estimates\n";
-      // What is already in the file (rank 0 reads, everyone learns).
+      // One sweep per output (rank 0 holds the lock until the sweep ends), then what is
+      // already in the file (rank 0 reads, everyone learns).
+      std::unique_ptr<io::OutputLock> lock;
       std::string done_text;
       rank0_then_share(world, [&] {
-        const auto dir = std::filesystem::path(c.sweep_file).parent_path();
-        if (!dir.empty()) std::filesystem::create_directories(dir);
+        io::make_directories(std::filesystem::path(c.sweep_file).parent_path().string());
+        lock = std::make_unique<io::OutputLock>(c.sweep_file);
+        if (!lock->taken_over().empty())
+          std::cerr << "flexstab: warning: " << lock->path() << ": took over a stale lock of " << lock->taken_over()
+                    << " (that process is no longer running)\n";
         for (const auto& n : io::completed_cases(c.sweep_file)) done_text += n + "\n";
       });
       done_text = parallel::broadcast_string(world, done_text);

@@ -4,6 +4,7 @@
 // way and rerun ends with the same file content as an uninterrupted one; the file holds each
 // case's inputs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/core/units.hpp"
 #include "flexstab/geometry/panel_set.hpp"
+#include "flexstab/io/output_lock.hpp"
 #include "flexstab/io/sweep_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 
@@ -78,6 +80,7 @@ TEST(Sweep, FailedCaseIsRecordedAndTheOthersComplete) {
     }
   }
   EXPECT_EQ(ok, 8);
+  EXPECT_FALSE(fs::exists(dir / "s.h5.lock"));  // released at the end
   EXPECT_EQ(failed, 4);
 }
 
@@ -216,4 +219,48 @@ TEST(Sweep, AFileSizeLimitExitsFiveAndKeepsTheRoundsAlreadyPublished) {
   for (const auto& c : cases) EXPECT_EQ(c["mach"].get<double>(), 0.4);
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(Sweep, ASecondSweepOnTheSameOutputRefusesWhileTheFirstHoldsTheLock) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: the lock of a live run on this host (this test process stands for it).
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-locked";
+  fs::remove_all(dir);
+  const auto yaml = write_case(dir, "s.h5");
+  std::ofstream(dir / "s.h5.lock") << flexstab::io::host_name() << " " << ::getpid() << "\n";
+  // Act
+  const int rc = run("sweep " + yaml.string(), dir / "log.txt");
+  std::ifstream in(dir / "log.txt");
+  const std::string log(std::istreambuf_iterator<char>(in), {});
+  // Assert: refused before computing anything, the holder named, its lock untouched.
+  EXPECT_EQ(rc, 5) << log;
+  EXPECT_NE(log.find("another run holds its lock"), std::string::npos) << log;
+  EXPECT_NE(log.find("pid " + std::to_string(::getpid())), std::string::npos) << log;
+  EXPECT_EQ(log.find("case_00001"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "s.h5"));
+  EXPECT_TRUE(fs::exists(dir / "s.h5.lock"));
+}
+
+TEST(Sweep, AStaleLockOfADeadProcessIsTakenOverAndReleased) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: the lock of a process that has exited (a shell that printed its pid and ended).
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-stale";
+  fs::remove_all(dir);
+  const auto yaml = write_case(dir, "s.h5");
+  std::system(("bash -c 'echo $$' > " + (dir / "pid.txt").string()).c_str());
+  long dead = 0;
+  std::ifstream(dir / "pid.txt") >> dead;
+  ASSERT_GT(dead, 0);
+  std::ofstream(dir / "s.h5.lock") << flexstab::io::host_name() << " " << dead << "\n";
+  // Act
+  const int rc = run("sweep " + yaml.string(), dir / "log.txt");
+  std::ifstream in(dir / "log.txt");
+  const std::string log(std::istreambuf_iterator<char>(in), {});
+  // Assert: the sweep ran (exit 4: the Mach 1 cases fail by design), said so, and left no lock.
+  EXPECT_EQ(rc, 4) << log;
+  EXPECT_NE(log.find("took over a stale lock of " + flexstab::io::host_name() + " " + std::to_string(dead)),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(flexstab::io::read_cases((dir / "s.h5").string()).size(), 12u);
+  EXPECT_FALSE(fs::exists(dir / "s.h5.lock"));
 }
