@@ -86,11 +86,6 @@ H5File H5File::create(const std::string& path) {
   return H5File(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path));
 }
 
-H5File H5File::open(const std::string& path) {
-  quiet_errors();
-  return H5File(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open " + path));
-}
-
 H5File H5File::open_read_only(const std::string& path) {
   quiet_errors();
   return H5File(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path + " for reading"));

@@ -46,10 +46,9 @@ class H5Group {
 
 class H5File : public H5Group {
  public:
-  /// Create (truncate) a file for writing.
+  /// Create (truncate) a file on disk for writing (input files of tests and tools; result
+  /// files are published whole by publish_h5, never written in place).
   static H5File create(const std::string& path);
-  /// Open an existing file for reading and writing.
-  static H5File open(const std::string& path);
   /// Open an existing file for reading only.
   static H5File open_read_only(const std::string& path);
   /// A file held in memory only (HDF5's core driver, no backing store): nothing touches

@@ -43,56 +43,54 @@ void append_cases(const std::string& path, const std::string& title, const std::
   const bool existed = fs::exists(path);
   publish_h5(path, [&](H5File& f) {
     if (!existed) f.attribute("title", title);
-    {
-      auto cases = f.group("cases");
-      for (const auto& r : records) {
-        const std::string name = r.at("name");
-        if (cases.has(name)) continue;  // recorded by an earlier run
-        auto g = cases.group(name);
-        for (const char* k : kInputs) g.attribute(k, r.at(k).get<double>());
-        std::vector<std::string> cn;
-        std::vector<double> cd;
-        for (const auto& [k, v] : r.at("controls").items()) { cn.push_back(k); cd.push_back(v.get<double>()); }
-        g.write_strings("control_names", cn);
-        g.write("control_deflection_deg", cd);
-        // Optional inputs of the SD&SS axes (absent when the sweep does not vary them).
-        for (const char* k : {"altitude_m", "dynamic_pressure_Pa", "mass_kg", "cg_x_m"})
-          if (r.contains(k) && !r.at(k).is_null()) g.attribute(k, r.at(k).get<double>());
-        if (r.at("status") == "failed") {
-          g.attribute("error", r.at("error").get<std::string>());
-        } else {
-          auto c = g.group("coefficients");
-          for (const char* k : kCoefficients)
-            if (r.at("coefficients").contains(k) && !r.at("coefficients").at(k).is_null())
-              c.attribute(k, r.at("coefficients").at(k).get<double>());
-          auto d = g.group("derivatives");
-          const auto& rows = r.at("derivatives").at("value");
-          Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.at(0).size()));
-          for (Eigen::Index i = 0; i < m.rows(); ++i)
-            for (Eigen::Index j = 0; j < m.cols(); ++j) m(i, j) = rows.at(i).at(j).get<double>();
-          d.write("value", m);
-          d.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
-          d.write_strings("inputs", r.at("derivatives").at("inputs").get<std::vector<std::string>>());
-          if (r.contains("sdss")) {
-            // The whole SD&SS record as JSON text (docs/output.md, summary.json's `sdss`), and
-            // the headline numbers of each column as attributes for quick plotting.
-            auto sd = g.group("sdss");
-            sd.attribute("json", r.at("sdss").dump());
-            for (const auto& col : r.at("sdss").at("columns")) {
-              auto cg = sd.group(col.at("name").get<std::string>());
-              cg.attribute("alpha_deg", col.at("alpha").get<double>() * 180.0 / 3.14159265358979323846);
-              for (const char* k : {"CL_alpha", "Cm_alpha", "Cm_q", "Cl_p", "Cn_beta"})
-                cg.attribute(k, col.at("derivatives").at(k).get<double>());
-              for (const char* k : {"static_margin", "maneuver_margin", "elevator_per_g_rad"}) {
-                const auto& v = col.at("static_stability").at(k);
-                if (!v.is_null()) cg.attribute(k, v.get<double>());
-              }
+    auto cases = f.group("cases");
+    for (const auto& r : records) {
+      const std::string name = r.at("name");
+      if (cases.has(name)) continue;  // recorded by an earlier run
+      auto g = cases.group(name);
+      for (const char* k : kInputs) g.attribute(k, r.at(k).get<double>());
+      std::vector<std::string> cn;
+      std::vector<double> cd;
+      for (const auto& [k, v] : r.at("controls").items()) { cn.push_back(k); cd.push_back(v.get<double>()); }
+      g.write_strings("control_names", cn);
+      g.write("control_deflection_deg", cd);
+      // Optional inputs of the SD&SS axes (absent when the sweep does not vary them).
+      for (const char* k : {"altitude_m", "dynamic_pressure_Pa", "mass_kg", "cg_x_m"})
+        if (r.contains(k) && !r.at(k).is_null()) g.attribute(k, r.at(k).get<double>());
+      if (r.at("status") == "failed") {
+        g.attribute("error", r.at("error").get<std::string>());
+      } else {
+        auto c = g.group("coefficients");
+        for (const char* k : kCoefficients)
+          if (r.at("coefficients").contains(k) && !r.at("coefficients").at(k).is_null())
+            c.attribute(k, r.at("coefficients").at(k).get<double>());
+        auto d = g.group("derivatives");
+        const auto& rows = r.at("derivatives").at("value");
+        Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.at(0).size()));
+        for (Eigen::Index i = 0; i < m.rows(); ++i)
+          for (Eigen::Index j = 0; j < m.cols(); ++j) m(i, j) = rows.at(i).at(j).get<double>();
+        d.write("value", m);
+        d.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
+        d.write_strings("inputs", r.at("derivatives").at("inputs").get<std::vector<std::string>>());
+        if (r.contains("sdss")) {
+          // The whole SD&SS record as JSON text (docs/output.md, summary.json's `sdss`), and
+          // the headline numbers of each column as attributes for quick plotting.
+          auto sd = g.group("sdss");
+          sd.attribute("json", r.at("sdss").dump());
+          for (const auto& col : r.at("sdss").at("columns")) {
+            auto cg = sd.group(col.at("name").get<std::string>());
+            cg.attribute("alpha_deg", col.at("alpha").get<double>() * 180.0 / 3.14159265358979323846);
+            for (const char* k : {"CL_alpha", "Cm_alpha", "Cm_q", "Cl_p", "Cn_beta"})
+              cg.attribute(k, col.at("derivatives").at(k).get<double>());
+            for (const char* k : {"static_margin", "maneuver_margin", "elevator_per_g_rad"}) {
+              const auto& v = col.at("static_stability").at(k);
+              if (!v.is_null()) cg.attribute(k, v.get<double>());
             }
           }
         }
-        // The status is written last: a case group without one is not complete.
-        g.attribute("status", r.at("status").get<std::string>());
       }
+      // The status is written last: a case group without one is not complete.
+      g.attribute("status", r.at("status").get<std::string>());
     }
   }, [&](const std::string& tmp) {
     auto f = H5File::open_read_only(tmp);
