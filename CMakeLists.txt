@@ -36,7 +36,16 @@ target_compile_options(flexstab_kernels PRIVATE -Wall -Wextra -fno-math-errno -f
 
 # The library: every room of DESIGN.md.
 file(GLOB_RECURSE FLEXSTAB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/flexstab/*.cpp)
-add_library(flexstab_lib STATIC ${FLEXSTAB_SOURCES})
+# core/version.hpp's definitions, regenerated at every build (the git commit goes into
+# result files and input fingerprints).
+set(FLEXSTAB_VERSION_SOURCE ${PROJECT_BINARY_DIR}/generated/version_info.cpp)
+add_custom_target(flexstab_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${FLEXSTAB_VERSION_SOURCE} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${FLEXSTAB_VERSION_SOURCE}
+  COMMENT "flexstab version and git commit")
+add_library(flexstab_lib STATIC ${FLEXSTAB_SOURCES} ${FLEXSTAB_VERSION_SOURCE})
+add_dependencies(flexstab_lib flexstab_version)
 target_include_directories(flexstab_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexstab_lib PUBLIC flexstab_kernels Eigen3::Eigen MPI::MPI_CXX
   ScaLAPACK::ScaLAPACK LAPACK::LAPACK BLAS::BLAS hdf5::hdf5 yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)

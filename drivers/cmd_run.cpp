@@ -18,6 +18,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/version.hpp"
 #include "flexstab/io/atomic_file.hpp"
 #include "flexstab/io/case_results.hpp"
 #include "flexstab/io/derivative_report.hpp"
@@ -50,6 +51,7 @@ void add_run_command(CLI::App& app, Action& action) {
         const auto& aero = *analysis.mach_stage(ci.mach).rigid;
         io::ConditionResult r;
         r.name = ci.name;
+        r.fingerprint = ci.fingerprint;
         r.mach = ci.mach;
         r.panels = &aero.panels();
         // The rigid analysis at the condition as given (AVL-like output), always.
@@ -60,6 +62,7 @@ void add_run_command(CLI::App& app, Action& action) {
                          aero.aic().uses_symmetry()};
         auto j = io::stability_json(r.stability, aero, info);
         j["name"] = ci.name;
+        j["input_fingerprint"] = ci.fingerprint;
         report += "=== condition " + ci.name + " ===\n" + io::stability_table(r.stability, aero, info);
         std::optional<pipeline::ConditionEstimate> est;
         if (estimates) {
@@ -100,6 +103,7 @@ void add_run_command(CLI::App& app, Action& action) {
           (dir / "results.h5").string(),
           [&](io::H5File& f) {
             io::write_case_results(f, c.title, c.file, *analysis.mach_stage(c.conditions.front().mach).panels, results);
+            f.attribute("input_fingerprint", c.fingerprint);
             if (flex) io::write_structure(f, flex->assembled, flex->modes, {&flex->free_free, "free-free (mean axes)"});
           },
           [&](const std::string& tmp) { io::verify_case_results(tmp, names, flex != nullptr); });
@@ -107,7 +111,9 @@ void add_run_command(CLI::App& app, Action& action) {
         io::write_structure_xdmf((dir / "structure.xdmf").string(), "results.h5", flex->assembled, flex->modes);
         report = io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp) + "\n" + report;
       }
-      summary = nlohmann::json{{"conditions", summary}};
+      summary = nlohmann::json{{"flexstab_version", core::program_version()},
+                               {"input_fingerprint", c.fingerprint},
+                               {"conditions", summary}};
       if (flex) summary["structure"] = io::structure_json(c.structure->source, flex->assembled, flex->modes, flex->clamp);
       io::publish_text((dir / "summary.json").string(), summary.dump(2) + "\n",
                        [](const std::string& tmp) { [[maybe_unused]] const auto back = nlohmann::json::parse(std::ifstream(tmp)); });

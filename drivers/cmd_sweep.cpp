@@ -1,7 +1,9 @@
 // flexstab sweep CASE.yaml: a grid of flight conditions over groups of ranks. Each group
 // takes whole Mach numbers (one AIC and one factorization per Mach, all of its conditions
-// solved together); finished cases go into one HDF5 file, atomically, after every round;
-// a rerun skips what the file already holds; a failing case is recorded and the rest go on.
+// solved together); finished cases are recorded after every round (io/sweep_file.hpp); a
+// rerun reuses a recorded case only when its input fingerprint matches, and recomputes (or,
+// with --changed refuse, refuses) one whose inputs changed; a failing case is recorded and
+// the rest go on.
 #include <fmt/format.h>
 #include <mpi.h>
 
@@ -32,6 +34,7 @@ namespace {
 nlohmann::json record_inputs(const config::ConditionInput& ci) {
   nlohmann::json r;
   r["name"] = ci.name;
+  r["fingerprint"] = ci.fingerprint;
   r["mach"] = ci.mach;
   r["alpha_deg"] = ci.alpha_deg;
   r["beta_deg"] = ci.beta_deg;
@@ -132,18 +135,31 @@ void rank0_then_share(const parallel::Communicator& world, F&& io) {
   throw std::runtime_error("sweep file: " + shared["what"].get<std::string>());
 }
 
+/// The first few names of a list, for a message.
+std::string some_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t k = 0; k < names.size() && k < 6; ++k) s += (k ? ", " : "") + names[k];
+  if (names.size() > 6) s += fmt::format(" and {} more", names.size() - 6);
+  return s;
+}
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app, Action& action) {
   struct Args {
     std::string file;
     int max_rounds = -1;
+    std::string changed = "recompute";
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("sweep", "a grid of flight conditions over groups of MPI ranks, "
                                           "into one resumable HDF5 file");
   cmd->add_option("case", a->file, "YAML case file with a sweep: block")->required();
   cmd->add_option("--max-rounds", a->max_rounds, "stop after this many rounds (as if interrupted); rerun to resume");
+  cmd->add_option("--changed", a->changed,
+                  "a recorded case whose input fingerprint differs from this run's, or that this grid no longer has: "
+                  "recompute (default: recomputed or removed) or refuse (exit 2, the file untouched)")
+      ->check(CLI::IsMember({"recompute", "refuse"}));
   cmd->callback([&action, a] {
     action = [a]() {
       const auto world = parallel::Communicator::world();
@@ -153,21 +169,47 @@ void add_sweep_command(CLI::App& app, Action& action) {
         std::cerr << "flexstab: warning: " << c.file
                   << ": paneling.error_estimate is honoured by `flexstab run` only; the sweep has no estimates\n";
       // One sweep per output (rank 0 holds the lock until the sweep ends), then what is
-      // already in the file (rank 0 reads, everyone learns).
+      // already recorded (rank 0 reads, everyone learns).
       std::unique_ptr<io::OutputLock> lock;
-      std::string done_text;
+      nlohmann::json recorded = nlohmann::json::object();
       rank0_then_share(world, [&] {
         io::make_directories(std::filesystem::path(c.sweep_file).parent_path().string());
         lock = std::make_unique<io::OutputLock>(c.sweep_file);
         if (!lock->taken_over().empty())
           std::cerr << "flexstab: warning: " << lock->path() << ": took over a stale lock of " << lock->taken_over()
                     << " (that process is no longer running)\n";
-        for (const auto& n : io::completed_cases(c.sweep_file)) done_text += n + "\n";
+        for (const auto& [n, rc] : io::recorded_cases(c.sweep_file)) recorded[n] = rc.fingerprint;
       });
-      done_text = parallel::broadcast_string(world, done_text);
-      std::set<std::string> done;
-      for (std::size_t p = 0, q; (q = done_text.find('\n', p)) != std::string::npos; p = q + 1)
-        done.insert(done_text.substr(p, q - p));
+      recorded = nlohmann::json::parse(parallel::broadcast_string(world, recorded.dump()));
+      // A recorded case is reused only when it was computed from exactly this input (its
+      // fingerprint, config/input_fingerprint.hpp); the others are stale.
+      std::map<std::string, const config::ConditionInput*> grid;
+      for (const auto& ci : c.conditions) grid[ci.name] = &ci;
+      std::set<std::string> done, stale;
+      std::vector<std::string> changed, gone;
+      for (const auto& [n, fp] : recorded.items()) {
+        const auto it = grid.find(n);
+        if (it == grid.end()) gone.push_back(n);
+        else if (fp.get<std::string>() == it->second->fingerprint) done.insert(n);
+        else changed.push_back(n);
+      }
+      if (!changed.empty() || !gone.empty()) {
+        const std::string what = fmt::format(
+            "{} case(s) computed from other inputs (geometry, structure, options, condition or program version: "
+            "{}) and {} case(s) this sweep's grid does not have ({})",
+            changed.size(), changed.empty() ? "none" : some_names(changed), gone.size(),
+            gone.empty() ? "none" : some_names(gone));
+        if (a->changed == "refuse")
+          throw InputError(c.file, 0, "output.file", "a sweep file recorded from this case's inputs (--changed refuse)",
+                           c.sweep_file + " holds " + what +
+                               "; rerun with --changed recompute, or give another output.file");
+        if (world.rank() == 0)
+          std::cout << "flexstab sweep: " << c.sweep_file << " holds " << what
+                    << ": the first are recomputed, the others removed (--changed refuse to stop instead)\n";
+        stale.insert(changed.begin(), changed.end());
+        stale.insert(gone.begin(), gone.end());
+        rank0_then_share(world, [&] { io::fold_journal(c.sweep_file, c.title, stale); });
+      }
       // Work items: Mach numbers that still have cases to run.
       std::map<double, std::vector<const config::ConditionInput*>> by_mach;
       for (const auto& ci : c.conditions)
@@ -185,6 +227,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
       std::optional<pipeline::CasePipeline> pipe;  // this group's, kept across its rounds
       for (int round = 0; round < rounds; ++round) {
         if (a->max_rounds >= 0 && round >= a->max_rounds) {
+          rank0_then_share(world, [&] { io::fold_journal(c.sweep_file, c.title); });
           if (world.rank() == 0) std::cout << "flexstab sweep: stopped after " << round << " round(s); rerun to resume\n";
           return 0;
         }
@@ -200,7 +243,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
           for (const auto& s : all)
             if (!s.empty())
               for (auto& r : nlohmann::json::parse(s)) recs.push_back(r);
-          io::append_cases(c.sweep_file, c.title, recs);
+          io::append_round(c.sweep_file, c.title, recs);
           for (const auto& r : recs) {
             ++finished;
             ++ran;
@@ -217,9 +260,11 @@ void add_sweep_command(CLI::App& app, Action& action) {
           std::cout.flush();
         });
       }
-      // Failed cases, this run's and earlier ones', decide the exit status.
+      // The journal folded in: the sweep file alone holds every case. Failed cases, this
+      // run's and earlier ones', decide the exit status.
       int bad = 0;
       rank0_then_share(world, [&] {
+        io::fold_journal(c.sweep_file, c.title);
         for (const auto& r : io::read_cases(c.sweep_file)) bad += r["status"] != "ok";
       });
       bad = static_cast<int>(world.allreduce_max(static_cast<std::int64_t>(bad)));

@@ -8,6 +8,7 @@
 
 #include "drivers/commands.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/version.hpp"
 #include "flexstab/parallel/communicator.hpp"
 #include "flexstab/parallel/thread_policy.hpp"
 
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   }
   CLI::App app{"flexstab: loads, stability and control of flexible aircraft (linear theory)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "flexstab 0.1.0");
+  app.set_version_flag("--version", "flexstab " + flexstab::core::program_version());
   flexstab::drivers::Action action;
   flexstab::drivers::add_aero_command(app, action);
   flexstab::drivers::add_run_command(app, action);

@@ -1,1 +1,2 @@
 flexstab_add_test(test_atmosphere SOURCES test_atmosphere.cpp)
+flexstab_add_test(test_sha256 SOURCES test_sha256.cpp)

@@ -14,6 +14,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/geometry/panel_set.hpp"
+#include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 
 using namespace flexstab;
@@ -340,6 +341,18 @@ TEST(RunCommand, NastranTwoSparWingThroughPlateSplines) {
   EXPECT_GT(cols[2]["derivatives"]["CL_alpha"].get<double>(), cols[0]["derivatives"]["CL_alpha"].get<double>());
   EXPECT_GT(qd, 2000.0);
   EXPECT_TRUE(s[0]["sdss"]["elastic"]["rigid_surfaces"].empty());
+  // The input fingerprint (config/input_fingerprint.hpp) is recorded in both result files,
+  // the case's and the condition's, as read_case computes them; the bulk-data file is in it.
+  const auto input = config::read_case((dir / "case.yaml").string());
+  ASSERT_EQ(input.input_files.size(), 1u);
+  EXPECT_EQ(fs::path(input.input_files[0]).filename(), "wing_two_spar.bdf");
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  EXPECT_EQ(summary["input_fingerprint"], input.fingerprint);
+  EXPECT_EQ(s[0]["input_fingerprint"], input.conditions[0].fingerprint);
+  auto h5 = io::H5File::open_read_only((dir / "results.h5").string());
+  EXPECT_EQ(h5.string_attribute("input_fingerprint"), input.fingerprint);
+  EXPECT_EQ(h5.group("conditions").group("c").string_attribute("input_fingerprint"), input.conditions[0].fingerprint);
+  EXPECT_EQ(h5.string_attribute("flexstab_version"), summary["flexstab_version"]);
 }
 
 TEST(RunCommand, PlateSplineNamingAMissingGridIsAnInputError) {

@@ -4,6 +4,8 @@
 // way and rerun ends with the same file content as an uninterrupted one; the file holds each
 // case's inputs.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,10 +13,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/core/units.hpp"
 #include "flexstab/geometry/panel_set.hpp"
+#include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/io/output_lock.hpp"
 #include "flexstab/io/sweep_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
@@ -26,6 +30,33 @@ int run(const std::string& args, const fs::path& log) {
   const char* exe = std::getenv("FLEXSTAB_EXE");
   const int rc = std::system((std::string(exe) + " " + args + " > " + log.string() + " 2>&1").c_str());
   return WEXITSTATUS(rc);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A sweep of 2 Mach numbers x `alpha` x 2 elevator settings on a copy of the transport's
+// geometry in `dir` (so that a test can change the file under the same name).
+fs::path write_small_case(const fs::path& dir, const std::string& alpha) {
+  fs::create_directories(dir);
+  if (!fs::exists(dir / "transport.avl"))
+    fs::copy_file(std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl", dir / "transport.avl");
+  std::ofstream(dir / "sweep.yaml") << "geometry: transport.avl\n"
+                                    << "sweep:\n  mach: [0.4, 1.7]\n  alpha: " << alpha << "\n"
+                                    << "  controls: {elevator: [-2, 2]}\n"
+                                    << "output: {file: s.h5}\n";
+  return dir / "sweep.yaml";
+}
+
+// A case record as the sweep driver makes it, ok, with a 6 x 10 derivative matrix.
+nlohmann::json record(const std::string& name, double alpha, const std::string& fingerprint) {
+  std::vector<std::vector<double>> rows(6, std::vector<double>(10, alpha));
+  return {{"name", name}, {"fingerprint", fingerprint}, {"mach", 0.5}, {"alpha_deg", alpha}, {"beta_deg", 0.0},
+          {"phat", 0.0}, {"qhat", 0.0}, {"rhat", 0.0}, {"controls", nlohmann::json::object()},
+          {"coefficients", {{"CL", 0.1 * alpha}, {"CD", 0.01}}},
+          {"derivatives", {{"inputs", std::vector<std::string>(10, "alpha")}, {"value", rows}}}, {"status", "ok"}};
 }
 
 fs::path write_case(const fs::path& dir, const std::string& file) {
@@ -195,9 +226,10 @@ TEST(Sweep, AltitudeAndCgAxesGiveTrimmedElasticColumnsPerCase) {
 TEST(Sweep, AFileSizeLimitExitsFiveAndKeepsTheRoundsAlreadyPublished) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Arrange: the 12-case sweep, files limited to 40 KiB: the first Mach number's four cases
-  // (about 32 kB) fit, the file with the second round's does not. SIGXFSZ ignored, so write(2)
-  // fails with EFBIG as it fails with ENOSPC on a full disk; PMIx's hash store (its default
-  // keeps files larger than the limit).
+  // (a 30 kB sweep file) and the next two rounds' journal files (18 and 32 kB) fit, the
+  // sweep file with all three (60 kB, the fold after round 3) does not. SIGXFSZ ignored, so
+  // write(2) fails with EFBIG as it fails with ENOSPC on a full disk; PMIx's hash store (its
+  // default keeps files larger than the limit).
   const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-efbig";
   fs::remove_all(dir);
   const auto yaml = write_case(dir, "s.h5");
@@ -208,17 +240,32 @@ TEST(Sweep, AFileSizeLimitExitsFiveAndKeepsTheRoundsAlreadyPublished) {
   const int rc = WEXITSTATUS(std::system(cmd.c_str()));
   std::ifstream in(dir / "log.txt");
   const std::string log(std::istreambuf_iterator<char>(in), {});
-  // Assert: exit 5, one line naming the file and the cause; the file published before is
-  // whole (it opens and holds the first round), and no temporary file is left.
+  // Assert: exit 5, one line naming the file and the cause; the sweep file published before
+  // is whole (it opens and holds the first round), the journal holds the other two rounds,
+  // no temporary file is left, and a rerun without the limit reuses all 12 and folds them in.
   EXPECT_EQ(rc, 5) << log;
   EXPECT_NE(log.find("flexstab: file error: " + (dir / "s.h5").string()), std::string::npos) << log;
   EXPECT_NE(log.find("File too large"), std::string::npos) << log;
   ASSERT_TRUE(fs::exists(dir / "s.h5")) << log;
-  const auto cases = flexstab::io::read_cases((dir / "s.h5").string());
-  EXPECT_EQ(cases.size(), 4u);
-  for (const auto& c : cases) EXPECT_EQ(c["mach"].get<double>(), 0.4);
-  for (const auto& e : fs::directory_iterator(dir))
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  {
+    auto f = flexstab::io::H5File::open_read_only((dir / "s.h5").string());
+    auto g = f.group("cases");
+    EXPECT_EQ(g.children().size(), 4u);
+    for (const auto& n : g.children()) EXPECT_EQ(g.group(n).number_attribute("mach").value_or(0), 0.4);
+  }
+  EXPECT_EQ(flexstab::io::read_cases((dir / "s.h5").string()).size(), 12u);
+  for (const auto& d : {dir, dir / "s.h5.journal"})
+    for (const auto& e : fs::directory_iterator(d))
+      EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  const std::string again = std::string(std::getenv("FLEXSTAB_EXE")) + " sweep " + yaml.string() + " > " +
+                            (dir / "log2.txt").string() + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(again.c_str())), 4);  // the Mach 1 cases failed, as recorded
+  std::ifstream in2(dir / "log2.txt");
+  const std::string log2(std::istreambuf_iterator<char>(in2), {});
+  EXPECT_NE(log2.find("12 cases, 12 already in"), std::string::npos) << log2;
+  EXPECT_FALSE(fs::exists(dir / "s.h5.journal"));
+  auto f = flexstab::io::H5File::open_read_only((dir / "s.h5").string());
+  EXPECT_EQ(f.group("cases").children().size(), 12u);
 }
 
 TEST(Sweep, ASecondSweepOnTheSameOutputRefusesWhileTheFirstHoldsTheLock) {
@@ -263,4 +310,160 @@ TEST(Sweep, AStaleLockOfADeadProcessIsTakenOverAndReleased) {
       << log;
   EXPECT_EQ(flexstab::io::read_cases((dir / "s.h5").string()).size(), 12u);
   EXPECT_FALSE(fs::exists(dir / "s.h5.lock"));
+}
+
+TEST(SweepFile, RoundsAreJournalledAndFoldedSoTheBytesWrittenStayLinear) {
+  // Arrange: 64 rounds of 4 cases. Rewriting the file whole each round (the old scheme)
+  // writes about 32 times the final size; folding when the journal is as large as the file
+  // writes at most about 3 times (the file doubles between folds, plus each journal file once).
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweepfile-linear";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "s.h5").string();
+  std::uintmax_t written = 0;
+  int folds = 0, new_files = 0;
+  ino_t inode = 0;
+  // Act
+  for (int round = 0; round < 64; ++round) {
+    std::vector<nlohmann::json> recs;
+    for (int k = 0; k < 4; ++k) recs.push_back(record(fmt::format("case_{:05d}", 4 * round + k + 1), round, "fp"));
+    const auto w = flexstab::io::append_round(path, "t", recs);
+    written += w.journal_bytes + w.folded_bytes;
+    folds += w.folded;
+    // The report is the file system's: a new sweep file (inode) exactly when it says "folded".
+    struct stat st {};
+    ASSERT_EQ(::stat(path.c_str(), &st), 0);
+    new_files += st.st_ino != inode;
+    inode = st.st_ino;
+  }
+  EXPECT_EQ(new_files, folds);
+  flexstab::io::fold_journal(path, "t");
+  // Assert: every case is there once, the journal is gone, and the bytes and folds are
+  // logarithmic in the rounds (measured: see the closing note of issue 11).
+  const auto cases = flexstab::io::read_cases(path);
+  ASSERT_EQ(cases.size(), 256u);
+  EXPECT_EQ(cases[255]["name"], "case_00256");
+  EXPECT_EQ(cases[255]["alpha_deg"].get<double>(), 63.0);
+  EXPECT_FALSE(fs::exists(dir / "s.h5.journal"));
+  const auto final_bytes = fs::file_size(path);
+  std::cout << "64 rounds: " << folds << " folds, " << written << " bytes written, final file " << final_bytes << "\n";
+  EXPECT_LE(folds, 12) << "folds";
+  EXPECT_LE(static_cast<double>(written), 4.0 * static_cast<double>(final_bytes)) << written << " vs " << final_bytes;
+}
+
+TEST(SweepFile, AJournalRoundAlreadyFoldedIsNeverReadAgain) {
+  // Arrange: two rounds folded; then round 1's file put back, holding other numbers, as a
+  // kill between the fold and the journal's removal would leave it.
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweepfile-folded";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "s.h5").string();
+  flexstab::io::append_round(path, "t", {record("case_00001", 1.0, "a")});
+  flexstab::io::append_round(path, "t", {record("case_00002", 2.0, "b")});
+  flexstab::io::fold_journal(path, "t");
+  fs::create_directories(dir / "stale");
+  flexstab::io::append_round((dir / "stale" / "s.h5").string(), "t", {record("case_00001", 9.0, "z")});
+  fs::create_directories(dir / "s.h5.journal");
+  // A sweep file has a round file's layout (/cases/NAME): it stands for the leftover.
+  fs::copy_file(dir / "stale" / "s.h5", dir / "s.h5.journal" / "round-000001.h5");
+  // Act
+  const auto cases = flexstab::io::read_cases(path);
+  const auto recorded = flexstab::io::recorded_cases(path);
+  // Assert: the folded numbers, not the leftover's.
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0]["alpha_deg"].get<double>(), 1.0);
+  EXPECT_EQ(recorded.at("case_00001").fingerprint, "a");
+  // A new round after it gets a number past the folded ones and is read.
+  flexstab::io::append_round(path, "t", {record("case_00003", 3.0, "c")});
+  EXPECT_EQ(flexstab::io::read_cases(path).size(), 3u);
+}
+
+TEST(Sweep, AChangedGridIsRecomputedAndTheUnchangedCasesReused) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: a sweep at alpha 0 and 3, then the same file asked for alpha 0 and 5: the
+  // case names are the same (case_00001 ... in grid order), half of their inputs are not.
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-regrid";
+  fs::remove_all(dir);
+  const auto yaml = write_small_case(dir / "rerun", "[0, 3]");
+  ASSERT_EQ(run("sweep " + yaml.string(), dir / "first.txt"), 0) << read_text(dir / "first.txt");
+  write_small_case(dir / "rerun", "[0, 5]");
+  const auto fresh = write_small_case(dir / "fresh", "[0, 5]");
+  // Act
+  const int rc = run("sweep " + yaml.string(), dir / "second.txt");
+  ASSERT_EQ(run("sweep " + fresh.string(), dir / "fresh.txt"), 0);
+  // Assert: the four alpha-0 cases reused, the four others recomputed and said so; the file
+  // equals a fresh sweep of the new grid, case by case, exactly.
+  const std::string log = read_text(dir / "second.txt");
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("8 cases, 4 already in"), std::string::npos) << log;
+  EXPECT_NE(log.find("holds 4 case(s) computed from other inputs"), std::string::npos) << log;
+  const auto a = flexstab::io::read_cases((dir / "rerun" / "s.h5").string());
+  const auto b = flexstab::io::read_cases((dir / "fresh" / "s.h5").string());
+  ASSERT_EQ(a.size(), 8u);
+  ASSERT_EQ(b.size(), 8u);
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << a[k]["name"];
+  int at5 = 0;
+  for (const auto& c : a) at5 += c["alpha_deg"].get<double>() == 5.0;
+  EXPECT_EQ(at5, 4);
+}
+
+TEST(Sweep, AChangedGeometryFileOfTheSameNameIsDetectedAndRecomputed) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: a sweep, then the .avl file edited in place (Sref 122.4 -> 130.0 m^2), the case
+  // file untouched.
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-geometry";
+  fs::remove_all(dir);
+  const auto yaml = write_small_case(dir, "[2]");
+  ASSERT_EQ(run("sweep " + yaml.string(), dir / "first.txt"), 0) << read_text(dir / "first.txt");
+  const auto before = flexstab::io::read_cases((dir / "s.h5").string());
+  std::string avl = read_text(dir / "transport.avl");
+  const auto at = avl.find("122.4  7.0   34.1");
+  ASSERT_NE(at, std::string::npos);
+  avl.replace(at, 5, "130.0");
+  std::ofstream(dir / "transport.avl", std::ios::binary) << avl;
+  // Act
+  const int rc = run("sweep " + yaml.string(), dir / "second.txt");
+  // Assert: nothing reused; every CL = L/(qS) scaled by exactly the area ratio (the
+  // vortex force L does not depend on Sref), so the numbers are the new geometry's.
+  const std::string log = read_text(dir / "second.txt");
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("4 cases, 0 already in"), std::string::npos) << log;
+  const auto after = flexstab::io::read_cases((dir / "s.h5").string());
+  ASSERT_EQ(after.size(), 4u);
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    EXPECT_NE(after[k]["fingerprint"], before[k]["fingerprint"]);
+    const double ratio = after[k]["coefficients"]["CL"].get<double>() / before[k]["coefficients"]["CL"].get<double>();
+    EXPECT_NEAR(ratio, 122.4 / 130.0, 1e-12) << after[k]["name"];
+  }
+}
+
+TEST(Sweep, RefusingChangedInputsExitsTwoAndLeavesTheFileAlone) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange: a sweep at alpha 0 and 3, then asked for alpha 0 only, with --changed refuse.
+  // The names shift with the grid (alpha varies fastest): case_00001 keeps its inputs,
+  // case_00002..4 now name other conditions, case_00005..8 are gone.
+  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-refuse";
+  fs::remove_all(dir);
+  const auto yaml = write_small_case(dir, "[0, 3]");
+  ASSERT_EQ(run("sweep " + yaml.string(), dir / "first.txt"), 0) << read_text(dir / "first.txt");
+  const std::string bytes = read_text(dir / "s.h5");
+  write_small_case(dir, "[0]");
+  // Act
+  const int refused = run("sweep " + yaml.string() + " --changed refuse", dir / "refused.txt");
+  const std::string after_refusal = read_text(dir / "s.h5");
+  const int recomputed = run("sweep " + yaml.string(), dir / "recomputed.txt");
+  // Assert: exit 2 naming the file and the way out, the file byte for byte as it was; then,
+  // by default, the cases the grid lost removed and the four of the new grid kept.
+  const std::string log = read_text(dir / "refused.txt");
+  EXPECT_EQ(refused, 2) << log;
+  EXPECT_NE(log.find("--changed recompute"), std::string::npos) << log;
+  EXPECT_NE(log.find("holds 3 case(s) computed from other inputs"), std::string::npos) << log;
+  EXPECT_NE(log.find("4 case(s) this sweep's grid does not have"), std::string::npos) << log;
+  EXPECT_EQ(after_refusal, bytes);
+  EXPECT_FALSE(fs::exists(dir / "s.h5.lock"));
+  EXPECT_EQ(recomputed, 0) << read_text(dir / "recomputed.txt");
+  EXPECT_NE(read_text(dir / "recomputed.txt").find("4 cases, 1 already in"), std::string::npos);
+  const auto cases = flexstab::io::read_cases((dir / "s.h5").string());
+  ASSERT_EQ(cases.size(), 4u);
+  for (const auto& c : cases) EXPECT_EQ(c["alpha_deg"].get<double>(), 0.0);
 }

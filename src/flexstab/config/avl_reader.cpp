@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/input_files.hpp"
 
 namespace flexstab::config {
 
@@ -535,6 +536,7 @@ class Parser {
     if (!fs::is_directory(p, ec)) in.open(p);
     if (!in)
       fail(d.no, "AFILE filename", "a readable airfoil coordinate file", quote(path) + " (not found)");
+    core::note_input_file(path);
     const AirfoilCoordinates c = read_airfoil_coordinates(in, path);
     try {
       s.camber = mean_line_from_coordinates(c, x1, x2, path);
@@ -637,6 +639,7 @@ AvlGeometry read_avl(const std::string& path, const AvlReadOptions& options) {
   std::ifstream in;
   if (!fs::is_directory(path, ec)) in.open(path);
   if (!in) throw InputError(path, 0, "file", "a readable AVL geometry file", "cannot open it");
+  core::note_input_file(path);
   return parse_avl(in, path, options);
 }
 

@@ -8,6 +8,8 @@
 
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
+#include "flexstab/config/input_fingerprint.hpp"
+#include "flexstab/core/input_files.hpp"
 #include "flexstab/config/yaml_node.hpp"
 #include "flexstab/core/atmosphere.hpp"
 #include "flexstab/structure/external_model.hpp"
@@ -383,6 +385,7 @@ YAML::Node load_yaml(const std::string& path) {
 
 CaseInput read_case(const std::string& path) {
   const YAML::Node root = load_yaml(path);
+  const core::InputFileLog files;  // every file the readers below open, for the fingerprint
   CaseInput c;
   c.file = path;
   const Node top{c.file, root, "case"};
@@ -521,6 +524,9 @@ CaseInput read_case(const std::string& path) {
     if (o.has("file")) c.sweep_file = (fs::path(c.output_directory) / o["file"].text()).string();
   }
   if (c.sweep_file.empty()) c.sweep_file = (fs::path(c.output_directory) / "sweep.h5").string();
+  c.input_files = files.files();
+  c.fingerprint = case_fingerprint(root, c.input_files);
+  for (auto& ci : c.conditions) ci.fingerprint = condition_fingerprint(c.fingerprint, ci);
   return c;
 }
 

@@ -20,6 +20,7 @@ namespace flexstab::config {
 
 /// Trim request of a condition (option 1): alpha and `pitch_control` for steady
 /// symmetric flight at `load_factor` (a pull-up) on the path angle `flight_path_deg`.
+/// Every field but `line` goes into the condition's fingerprint (config/input_fingerprint.cpp).
 struct TrimInput {
   double load_factor = 1.0;
   double flight_path_deg = 0.0;
@@ -41,6 +42,8 @@ struct MassInput {
   int line = 0;
 };
 
+/// Every field but `name`, `line` and `fingerprint` goes into the condition's fingerprint
+/// (config/input_fingerprint.cpp): a field added here is added there.
 struct ConditionInput {
   std::string name;
   double mach = 0;
@@ -58,6 +61,8 @@ struct ConditionInput {
   /// Sweep axes: the airplane's mass (kg) and c.g. x (m) in place of the mass model's.
   std::optional<double> mass, cg_x;
   int line = 0;
+  /// SHA-256 of the case's fingerprint and this condition's resolved values.
+  std::string fingerprint;
 };
 
 struct CaseInput {
@@ -89,6 +94,10 @@ struct CaseInput {
   /// them): |alpha| or |beta| beyond kLinearTheoryAngleDeg, an output directory outside the
   /// case file's folder.
   std::vector<std::string> warnings;
+  /// Every file read to build the case (besides the case file), and the fingerprint of the
+  /// case's resolved input without its conditions (config/input_fingerprint.hpp).
+  std::vector<std::string> input_files;
+  std::string fingerprint;
 };
 
 /// Beyond this incidence (deg) linearized potential flow is out of its depth: a warning.

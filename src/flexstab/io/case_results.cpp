@@ -3,6 +3,7 @@
 
 #include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/core/units.hpp"
+#include "flexstab/core/version.hpp"
 
 namespace flexstab::io {
 
@@ -10,7 +11,7 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
                         const geometry::PanelSet& ps, const std::vector<ConditionResult>& results) {
   f.attribute("title", title);
   f.attribute("case_file", case_file);
-  f.attribute("flexstab_version", "0.1.0");
+  f.attribute("flexstab_version", core::program_version());
   {
     auto g = f.group("geometry");
     auto p = g.group("panels");
@@ -34,6 +35,7 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
     const double deg = core::kDegPerRad;
     for (const auto& r : results) {
       auto g = conds.group(r.name);
+      if (!r.fingerprint.empty()) g.attribute("input_fingerprint", r.fingerprint);
       const auto& fc = r.stability.condition;
       g.attribute("mach", r.mach);
       g.attribute("alpha_deg", fc.alpha * deg);

@@ -13,6 +13,7 @@ namespace flexstab::io {
 
 struct ConditionResult {
   std::string name;
+  std::string fingerprint;  ///< of the condition's resolved input (config/input_fingerprint.hpp)
   double mach = 0;
   analysis::StabilityResult stability;
   Eigen::VectorXd dcp;

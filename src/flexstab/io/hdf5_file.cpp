@@ -181,6 +181,20 @@ std::string H5Group::string_attribute(const std::string& name) const {
   return v;
 }
 
+std::optional<double> H5Group::number_attribute(const std::string& name) const {
+  if (H5Aexists(id_, name.c_str()) <= 0) return std::nullopt;
+  const hid_t a = check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "open attribute " + name);
+  double v = 0;
+  const herr_t st = H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  check(st, "read attribute " + name + " as a number", 0);
+  return v;
+}
+
+void H5Group::copy_from(const H5Group& parent, const std::string& name) {
+  check(H5Ocopy(parent.id_, name.c_str(), id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT), "copy " + name, 0);
+}
+
 namespace {
 // The element count of a 1-D dataset, its handle open (closed by the caller).
 hsize_t open_vector(hid_t loc, const std::string& name, hid_t& set) {
@@ -205,6 +219,25 @@ std::vector<double> H5Group::read_doubles(const std::string& name) const {
   H5Dclose(set);
   check(st, "read dataset " + name + " as doubles", 0);
   return v;
+}
+
+Eigen::MatrixXd H5Group::read_matrix(const std::string& name) const {
+  const hid_t set = check(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open dataset " + name);
+  const hid_t space = H5Dget_space(set);
+  hsize_t dims[2] = {0, 0};
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank == 2) H5Sget_simple_extent_dims(space, dims, nullptr);
+  H5Sclose(space);
+  if (rank != 2) {
+    H5Dclose(set);
+    throw std::runtime_error("HDF5: dataset " + name + " is not two-dimensional");
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r(static_cast<Eigen::Index>(dims[0]),
+                                                                           static_cast<Eigen::Index>(dims[1]));
+  const herr_t st = r.size() == 0 ? 0 : H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, r.data());
+  H5Dclose(set);
+  check(st, "read dataset " + name + " as doubles", 0);
+  return r;
 }
 
 std::vector<std::string> H5Group::read_strings(const std::string& name) const {

@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,16 @@ class H5Group {
   bool has(const std::string& name) const;             ///< a link of that name exists
   std::vector<std::string> children() const;           ///< names of the links in this group
   std::string string_attribute(const std::string& name) const;  ///< "" when absent
+  std::optional<double> number_attribute(const std::string& name) const;  ///< a numeric scalar; none when absent
+  /// Copy the object `name` of `parent` (another file's group, say), with everything under
+  /// it, to `name` here.
+  void copy_from(const H5Group& parent, const std::string& name);
   /// A 1-D dataset of doubles or of variable-length strings, as write() and write_strings()
   /// wrote it; std::runtime_error naming it when absent or of another type.
   std::vector<double> read_doubles(const std::string& name) const;
   std::vector<std::string> read_strings(const std::string& name) const;
+  /// A 2-D dataset of doubles as write(name, MatrixXd) wrote it.
+  Eigen::MatrixXd read_matrix(const std::string& name) const;
 
  protected:
   explicit H5Group(long long id) : id_(id) {}

@@ -1,10 +1,14 @@
 #include "flexstab/io/sweep_file.hpp"
 
-#include <hdf5.h>
+#include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
+#include "flexstab/core/error.hpp"
+#include "flexstab/core/version.hpp"
 #include "flexstab/io/atomic_file.hpp"
 #include "flexstab/io/hdf5_file.hpp"
 
@@ -15,133 +19,236 @@ namespace fs = std::filesystem;
 namespace {
 const char* kInputs[] = {"mach", "alpha_deg", "beta_deg", "phat", "qhat", "rhat"};
 const char* kCoefficients[] = {"CL", "CD", "CDi", "CY", "Cl", "Cm", "Cn", "CL0", "Cm0", "x_np"};
+// The sweep file's attribute naming the last journal round folded into it.
+const char* kFolded = "journal_folded_through";
 
-double read_double_attribute(hid_t loc, const char* name) {
-  double v = 0;
-  const hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  return v;
+struct Round {
+  int number;
+  std::string path;
+};
+
+// The journal's round files not yet folded into the sweep file, oldest first.
+std::vector<Round> pending_rounds(const std::string& path, int folded_through) {
+  std::vector<Round> out;
+  std::error_code ec;
+  const fs::path dir = sweep_journal(path);
+  if (!fs::is_directory(dir, ec)) return out;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    int k = 0;
+    // round-NNNNNN.h5 only: a temporary of an interrupted publish is not a round.
+    if (n.size() == 15 && n.rfind("round-", 0) == 0 && n.substr(12) == ".h5" && std::sscanf(n.c_str() + 6, "%6d", &k) == 1 &&
+        k > folded_through)
+      out.push_back({k, e.path().string()});
+  }
+  std::sort(out.begin(), out.end(), [](const Round& a, const Round& b) { return a.number < b.number; });
+  return out;
+}
+
+int folded_through(const std::string& path) {
+  if (!fs::exists(path)) return 0;
+  return static_cast<int>(H5File::open_read_only(path).number_attribute(kFolded).value_or(0));
+}
+
+void write_record(H5Group& cases, const nlohmann::json& r) {
+  const std::string name = r.at("name");
+  auto g = cases.group(name);
+  for (const char* k : kInputs) g.attribute(k, r.at(k).get<double>());
+  g.attribute("input_fingerprint", r.value("fingerprint", std::string()));
+  std::vector<std::string> cn;
+  std::vector<double> cd;
+  for (const auto& [k, v] : r.at("controls").items()) {
+    cn.push_back(k);
+    cd.push_back(v.get<double>());
+  }
+  g.write_strings("control_names", cn);
+  g.write("control_deflection_deg", cd);
+  // Optional inputs of the SD&SS axes (absent when the sweep does not vary them).
+  for (const char* k : {"altitude_m", "dynamic_pressure_Pa", "mass_kg", "cg_x_m"})
+    if (r.contains(k) && !r.at(k).is_null()) g.attribute(k, r.at(k).get<double>());
+  if (r.at("status") == "failed") {
+    g.attribute("error", r.at("error").get<std::string>());
+  } else {
+    auto c = g.group("coefficients");
+    for (const char* k : kCoefficients)
+      if (r.at("coefficients").contains(k) && !r.at("coefficients").at(k).is_null())
+        c.attribute(k, r.at("coefficients").at(k).get<double>());
+    auto d = g.group("derivatives");
+    const auto& rows = r.at("derivatives").at("value");
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.at(0).size()));
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index j = 0; j < m.cols(); ++j) m(i, j) = rows.at(i).at(j).get<double>();
+    d.write("value", m);
+    d.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
+    d.write_strings("inputs", r.at("derivatives").at("inputs").get<std::vector<std::string>>());
+    if (r.contains("sdss")) {
+      // The whole SD&SS record as JSON text (docs/output.md, summary.json's `sdss`), and
+      // the headline numbers of each column as attributes for quick plotting.
+      auto sd = g.group("sdss");
+      sd.attribute("json", r.at("sdss").dump());
+      for (const auto& col : r.at("sdss").at("columns")) {
+        auto cg = sd.group(col.at("name").get<std::string>());
+        cg.attribute("alpha_deg", col.at("alpha").get<double>() * 180.0 / 3.14159265358979323846);
+        for (const char* k : {"CL_alpha", "Cm_alpha", "Cm_q", "Cl_p", "Cn_beta"})
+          cg.attribute(k, col.at("derivatives").at(k).get<double>());
+        for (const char* k : {"static_margin", "maneuver_margin", "elevator_per_g_rad"}) {
+          const auto& v = col.at("static_stability").at(k);
+          if (!v.is_null()) cg.attribute(k, v.get<double>());
+        }
+      }
+    }
+  }
+  // The status is written last: a case group without one is not complete.
+  g.attribute("status", r.at("status").get<std::string>());
+}
+
+// Every name in `names` is a complete case of the file `tmp` (the check before publishing).
+void check_complete(const std::string& tmp, const std::vector<std::string>& names) {
+  auto f = H5File::open_read_only(tmp);
+  auto cases = f.group("cases");
+  for (const auto& n : names)
+    if (!cases.has(n) || cases.group(n).string_attribute("status").empty())
+      throw std::runtime_error("case " + n + " is not complete in " + tmp);
+}
+
+// The complete cases of each source (the sweep file, then the pending rounds in order): for
+// each name, the last source holding it.
+struct Sources {
+  std::vector<std::string> paths;
+  std::map<std::string, std::size_t> newest;  // case name -> index in paths
+  int last_round = 0;
+};
+Sources sources(const std::string& path) {
+  Sources s;
+  const int folded = folded_through(path);
+  s.last_round = folded;
+  if (fs::exists(path)) s.paths.push_back(path);
+  for (const auto& r : pending_rounds(path, folded)) {
+    s.paths.push_back(r.path);
+    s.last_round = r.number;
+  }
+  for (std::size_t k = 0; k < s.paths.size(); ++k) {
+    auto f = H5File::open_read_only(s.paths[k]);
+    if (!f.has("cases")) continue;
+    auto cases = f.group("cases");
+    for (const auto& n : cases.children())
+      if (!cases.group(n).string_attribute("status").empty()) s.newest[n] = k;
+  }
+  return s;
 }
 }  // namespace
 
-std::set<std::string> completed_cases(const std::string& path) {
-  std::set<std::string> done;
-  if (!fs::exists(path)) return done;
-  auto f = H5File::open_read_only(path);
-  if (!f.has("cases")) return done;
-  auto cases = f.group("cases");
-  for (const auto& name : cases.children())
-    if (!cases.group(name).string_attribute("status").empty()) done.insert(name);
-  return done;
+std::string sweep_journal(const std::string& path) { return path + ".journal"; }
+
+std::map<std::string, RecordedCase> recorded_cases(const std::string& path) {
+  std::map<std::string, RecordedCase> out;
+  const Sources s = sources(path);
+  std::vector<std::unique_ptr<H5File>> open(s.paths.size());
+  for (const auto& [name, k] : s.newest) {
+    if (!open[k]) open[k] = std::make_unique<H5File>(H5File::open_read_only(s.paths[k]));
+    auto g = open[k]->group("cases").group(name);
+    out[name] = {g.string_attribute("status"), g.string_attribute("input_fingerprint")};
+  }
+  return out;
 }
 
-void append_cases(const std::string& path, const std::string& title, const std::vector<nlohmann::json>& records) {
-  if (records.empty()) return;
-  // Published whole (publish_h5): the old file read into memory, extended there, written
-  // to a temporary file, read back, renamed over the old. A failure leaves the old file.
-  const bool existed = fs::exists(path);
-  publish_h5(path, [&](H5File& f) {
-    if (!existed) f.attribute("title", title);
-    auto cases = f.group("cases");
-    for (const auto& r : records) {
-      const std::string name = r.at("name");
-      if (cases.has(name)) continue;  // recorded by an earlier run
-      auto g = cases.group(name);
-      for (const char* k : kInputs) g.attribute(k, r.at(k).get<double>());
-      std::vector<std::string> cn;
-      std::vector<double> cd;
-      for (const auto& [k, v] : r.at("controls").items()) { cn.push_back(k); cd.push_back(v.get<double>()); }
-      g.write_strings("control_names", cn);
-      g.write("control_deflection_deg", cd);
-      // Optional inputs of the SD&SS axes (absent when the sweep does not vary them).
-      for (const char* k : {"altitude_m", "dynamic_pressure_Pa", "mass_kg", "cg_x_m"})
-        if (r.contains(k) && !r.at(k).is_null()) g.attribute(k, r.at(k).get<double>());
-      if (r.at("status") == "failed") {
-        g.attribute("error", r.at("error").get<std::string>());
-      } else {
-        auto c = g.group("coefficients");
-        for (const char* k : kCoefficients)
-          if (r.at("coefficients").contains(k) && !r.at("coefficients").at(k).is_null())
-            c.attribute(k, r.at("coefficients").at(k).get<double>());
-        auto d = g.group("derivatives");
-        const auto& rows = r.at("derivatives").at("value");
-        Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.at(0).size()));
-        for (Eigen::Index i = 0; i < m.rows(); ++i)
-          for (Eigen::Index j = 0; j < m.cols(); ++j) m(i, j) = rows.at(i).at(j).get<double>();
-        d.write("value", m);
-        d.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
-        d.write_strings("inputs", r.at("derivatives").at("inputs").get<std::vector<std::string>>());
-        if (r.contains("sdss")) {
-          // The whole SD&SS record as JSON text (docs/output.md, summary.json's `sdss`), and
-          // the headline numbers of each column as attributes for quick plotting.
-          auto sd = g.group("sdss");
-          sd.attribute("json", r.at("sdss").dump());
-          for (const auto& col : r.at("sdss").at("columns")) {
-            auto cg = sd.group(col.at("name").get<std::string>());
-            cg.attribute("alpha_deg", col.at("alpha").get<double>() * 180.0 / 3.14159265358979323846);
-            for (const char* k : {"CL_alpha", "Cm_alpha", "Cm_q", "Cl_p", "Cn_beta"})
-              cg.attribute(k, col.at("derivatives").at(k).get<double>());
-            for (const char* k : {"static_margin", "maneuver_margin", "elevator_per_g_rad"}) {
-              const auto& v = col.at("static_stability").at(k);
-              if (!v.is_null()) cg.attribute(k, v.get<double>());
-            }
-          }
-        }
+void fold_journal(const std::string& path, const std::string& title, const std::set<std::string>& drop) {
+  const Sources s = sources(path);
+  const bool journal = s.paths.size() > (fs::exists(path) ? 1u : 0u);
+  bool dropping = false;
+  for (const auto& n : drop) dropping = dropping || s.newest.count(n);
+  if (journal || dropping) {
+    std::string kept_title = title;
+    if (fs::exists(path)) {
+      const std::string t = H5File::open_read_only(path).string_attribute("title");
+      if (!t.empty()) kept_title = t;
+    }
+    std::vector<std::string> names;
+    for (const auto& [n, k] : s.newest)
+      if (!drop.count(n)) names.push_back(n);
+    // A fresh file: the cases copied from wherever they are newest, nothing left behind.
+    publish_h5(path, [&](H5File& f) {
+      f.attribute("title", kept_title);
+      f.attribute("flexstab_version", core::program_version());
+      f.attribute(kFolded, static_cast<double>(s.last_round));
+      auto cases = f.group("cases");
+      std::vector<std::unique_ptr<H5File>> open(s.paths.size());
+      for (const auto& n : names) {
+        const std::size_t k = s.newest.at(n);
+        if (!open[k]) open[k] = std::make_unique<H5File>(H5File::open_read_only(s.paths[k]));
+        auto from = open[k]->group("cases");
+        cases.copy_from(from, n);
       }
-      // The status is written last: a case group without one is not complete.
-      g.attribute("status", r.at("status").get<std::string>());
-    }
-  }, [&](const std::string& tmp) {
-    auto f = H5File::open_read_only(tmp);
+    }, [&](const std::string& tmp) { check_complete(tmp, names); });
+  }
+  // Folded: the journal goes (a kill before this leaves rounds the file says are folded).
+  std::error_code ec;
+  fs::remove_all(sweep_journal(path), ec);
+  if (ec) throw IoError(sweep_journal(path), "cannot remove the folded journal: " + ec.message());
+}
+
+RoundWritten append_round(const std::string& path, const std::string& title, const std::vector<nlohmann::json>& records) {
+  RoundWritten w;
+  if (records.empty()) return w;
+  const int folded = folded_through(path);
+  const auto pending = pending_rounds(path, folded);
+  const int number = (pending.empty() ? folded : pending.back().number) + 1;
+  const std::string dir = sweep_journal(path);
+  make_directories(dir);
+  const std::string round = (fs::path(dir) / fmt::format("round-{:06d}.h5", number)).string();
+  std::vector<std::string> names;
+  for (const auto& r : records) names.push_back(r.at("name"));
+  publish_h5(round, [&](H5File& f) {
     auto cases = f.group("cases");
-    for (const auto& r : records) {
-      const std::string name = r.at("name");
-      if (!cases.has(name) || cases.group(name).string_attribute("status").empty())
-        throw std::runtime_error("case " + name + " is not complete in " + tmp);
-    }
-  }, existed);
+    for (const auto& r : records) write_record(cases, r);
+  }, [&](const std::string& tmp) { check_complete(tmp, names); });
+  // Fold when the journal has grown as large as the file: the file at least doubles
+  // between folds, so the bytes copied stay proportional to the bytes recorded.
+  std::uintmax_t journal_bytes = 0;
+  std::error_code ec;
+  w.journal_bytes = fs::file_size(round, ec);
+  for (const auto& r : pending_rounds(path, folded)) journal_bytes += fs::file_size(r.path, ec);
+  const std::uintmax_t file_bytes = fs::exists(path) ? fs::file_size(path, ec) : 0;
+  if (journal_bytes >= file_bytes) {
+    fold_journal(path, title);
+    w.folded = true;
+    w.folded_bytes = fs::file_size(path, ec);
+  }
+  return w;
 }
 
 std::vector<nlohmann::json> read_cases(const std::string& path) {
   std::vector<nlohmann::json> out;
-  auto f = H5File::open_read_only(path);
-  auto cases = f.group("cases");
-  for (const auto& name : cases.children()) {
-    auto g = cases.group(name);
+  const Sources s = sources(path);
+  std::vector<std::unique_ptr<H5File>> open(s.paths.size());
+  for (const auto& [name, k] : s.newest) {
+    if (!open[k]) open[k] = std::make_unique<H5File>(H5File::open_read_only(s.paths[k]));
+    auto g = open[k]->group("cases").group(name);
     nlohmann::json r;
     r["name"] = name;
     r["status"] = g.string_attribute("status");
-    const std::string where = "/cases/" + name;
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    const hid_t grp = H5Gopen2(file, where.c_str(), H5P_DEFAULT);
-    for (const char* k : kInputs) r[k] = read_double_attribute(grp, k);
+    r["fingerprint"] = g.string_attribute("input_fingerprint");
+    for (const char* a : kInputs) r[a] = g.number_attribute(a).value_or(0.0);
     if (r["status"] == "ok") {
-      const hid_t c = H5Gopen2(grp, "coefficients", H5P_DEFAULT);
-      for (const char* k : kCoefficients)
-        if (H5Aexists(c, k) > 0) r["coefficients"][k] = read_double_attribute(c, k);
-      H5Gclose(c);
-      const hid_t d = H5Dopen2(grp, "derivatives/value", H5P_DEFAULT);
-      const hid_t s = H5Dget_space(d);
-      hsize_t dims[2] = {0, 0};
-      H5Sget_simple_extent_dims(s, dims, nullptr);
-      std::vector<double> v(dims[0] * dims[1]);
-      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-      H5Sclose(s);
-      H5Dclose(d);
-      r["derivatives"] = v;
+      auto c = g.group("coefficients");
+      for (const char* a : kCoefficients)
+        if (const auto v = c.number_attribute(a)) r["coefficients"][a] = *v;
+      auto d = g.group("derivatives");
+      // Row major, flat: rows CL, CD, CY, Cl, Cm, Cn; columns `inputs`.
+      const Eigen::MatrixXd m = d.read_matrix("value");
+      std::vector<double> flat;
+      for (Eigen::Index i = 0; i < m.rows(); ++i)
+        for (Eigen::Index j = 0; j < m.cols(); ++j) flat.push_back(m(i, j));
+      r["derivatives"] = flat;
       r["control_names"] = g.read_strings("control_names");
       r["control_deflection_deg"] = g.read_doubles("control_deflection_deg");
       if (g.has("sdss")) r["sdss"] = nlohmann::json::parse(g.group("sdss").string_attribute("json"));
     } else {
       r["error"] = g.string_attribute("error");
     }
-    H5Gclose(grp);
-    H5Fclose(file);
     out.push_back(r);
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a["name"] < b["name"]; });
-  return out;
+  return out;  // std::map order: sorted by name
 }
 
 }  // namespace flexstab::io

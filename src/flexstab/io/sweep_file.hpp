@@ -1,22 +1,52 @@
 // The sweep results file: one HDF5 file, one group per case under /cases with the case's
-// inputs beside its outputs (docs/output.md). Appending is atomic: the file is copied,
-// the new cases are added to the copy, the copy is flushed to disk and renamed over the
-// original, so a kill at any moment leaves either the old or the new complete file.
+// inputs and input fingerprint beside its outputs (docs/output.md). It grows by rounds
+// without being rewritten whole each round: each round's cases go into a journal file of
+// their own (<file>.journal/round-000001.h5 ..., each published whole, io/atomic_file.hpp),
+// and the journal is folded into the sweep file (published whole again) when it has grown
+// as large as the file, and when the sweep ends. The file doubles at least between folds,
+// so each case is copied a bounded number of times on average: O(n) bytes written for n
+// cases, not O(n^2). A kill at any moment leaves the sweep file whole and every finished
+// round in it or in the journal; the next sweep reads both. The file records the last
+// round folded in, so a journal left by a kill between the fold and its removal is never
+// read twice.
 #pragma once
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace flexstab::io {
 
-/// Names of the cases already recorded (ok or failed); empty if the file does not exist.
-std::set<std::string> completed_cases(const std::string& path);
+/// A case as recorded: "ok" or "failed", and the fingerprint of the input it was computed
+/// from ("" in files written before fingerprints existed).
+struct RecordedCase {
+  std::string status, fingerprint;
+};
 
-/// Append case records (JSON objects as made by the sweep driver) atomically.
-void append_cases(const std::string& path, const std::string& title, const std::vector<nlohmann::json>& cases);
+/// The folder of `path`'s journal.
+std::string sweep_journal(const std::string& path);
 
-/// Read every case record back (for tests and post-processing), sorted by name.
+/// Every complete case in the sweep file and its journal (a journal round overriding an
+/// older record of the same name); empty when neither exists.
+std::map<std::string, RecordedCase> recorded_cases(const std::string& path);
+
+/// What recording a round wrote: the journal file's bytes, and the sweep file's when folded.
+struct RoundWritten {
+  std::uintmax_t journal_bytes = 0, folded_bytes = 0;
+  bool folded = false;
+};
+
+/// Record one round's cases (JSON objects as made by the sweep driver): a journal file,
+/// then a fold when the journal is as large as the sweep file (or there is none yet).
+RoundWritten append_round(const std::string& path, const std::string& title, const std::vector<nlohmann::json>& cases);
+
+/// Fold the journal into the sweep file, leaving out the cases named in `drop`, and remove
+/// the journal. Nothing is written when there is nothing to fold or drop.
+void fold_journal(const std::string& path, const std::string& title, const std::set<std::string>& drop = {});
+
+/// Every case record of the sweep file and its journal (for tests and post-processing),
+/// sorted by name.
 std::vector<nlohmann::json> read_cases(const std::string& path);
 
 }  // namespace flexstab::io

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/input_files.hpp"
 #include "flexstab/structure/fortran_number.hpp"
 #include "flexstab/structure/op4_reader.hpp"
 
@@ -281,6 +282,7 @@ AssembledModel to_assembled(const ExternalModel& m) {
 Eigen::MatrixXd read_csv_matrix(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "a readable CSV file", "cannot open");
+  core::note_input_file(path);
   std::vector<std::vector<double>> rows;
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {
@@ -389,6 +391,7 @@ ExternalModel load_external_hdf5(const std::string& path) {
   H5Quiet quiet;
   H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.ok()) throw InputError(path, 0, "file", "a readable HDF5 file", "cannot open");
+  core::note_input_file(path);
   const hid_t f = file.get();
   auto need = [&](const std::string& name) {
     if (!h5_exists(f, name)) throw InputError(path, 0, name, "a dataset", "absent");

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/input_files.hpp"
 #include "flexstab/structure/fortran_number.hpp"
 
 namespace flexstab::structure {
@@ -767,6 +768,7 @@ BulkModel parse_nastran_bulk(const std::string& text, const std::string& source)
 BulkModel read_nastran_bulk(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw InputError(path, 0, "file", "a readable NASTRAN bulk-data file", "cannot open");
+  core::note_input_file(path);
   std::stringstream ss;
   ss << f.rdbuf();
   return parse_nastran_bulk(ss.str(), path);

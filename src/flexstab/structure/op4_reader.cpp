@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/input_files.hpp"
 #include "flexstab/structure/fortran_number.hpp"
 
 namespace flexstab::structure {
@@ -215,6 +216,7 @@ Op4Matrix read_one(Lines& in) {
 std::vector<Op4Matrix> read_op4(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path, 0, "file", "a readable OP4 file", "cannot open");
+  core::note_input_file(path);
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string text = ss.str();
