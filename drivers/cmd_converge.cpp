@@ -2,6 +2,7 @@
 // Cm_alpha, x_np and Cl_p with observed order and Richardson extrapolation.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -11,7 +12,10 @@
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/memory.hpp"
 #include "flexstab/geometry/panel_set.hpp"
+#include "flexstab/parallel/blacs_grid.hpp"
+#include "flexstab/parallel/memory_estimate.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 
 namespace flexstab::drivers {
@@ -37,6 +41,23 @@ void add_converge_command(CLI::App& app, Action& action) {
       if (!(a->ratio > 1.0)) throw InputError("--ratio", 0, "ratio", "a number > 1", fmt::format("{}", a->ratio));
       const aero::Reference ref = config::reference_of(geo);
       config::CaseInput c = a->geometry.case_of(geo);
+      // The finest level's panels and dense AIC checked before the first level runs (issue
+      // 11: 12 levels ran for minutes and ended in std::bad_alloc).
+      {
+        const double refine = c.refine * std::pow(a->ratio, a->levels - 1);
+        const double n = geometry::estimated_panel_count(geo, refine);
+        const std::string level = fmt::format("level {} of {} (refine {:.4g}, about {:.3g} panels)", a->levels, a->levels,
+                                              refine, n);
+        const std::string advice = "use fewer --levels or a smaller --ratio";
+        core::require_memory("the paneling of " + level, core::bytes_of(n * geometry::kPanelBytes), advice);
+        const auto world = parallel::Communicator::world();
+        const auto [p, q] = parallel::BlacsGrid::near_square(world.size());
+        try {
+          parallel::require_memory(world, parallel::estimate_lu_memory(static_cast<std::int64_t>(std::min(n, 4e18)), 6, p, q));
+        } catch (const AnalysisError& e) {
+          throw AnalysisError(level + ": " + e.what() + "; or " + advice);
+        }
+      }
       const auto study = analysis::run_convergence_study(a->levels, a->ratio, [&](double refine) {
         c.refine = refine;
         const auto panels = pipeline::panel_stage(c, mach);

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "flexstab/analysis/convergence_study.hpp"
 #include "tests/support/solve.hpp"
@@ -43,4 +47,20 @@ TEST(ConvergenceStudy, RichardsonLandsOnBonneyForARectangularWing) {
   ASSERT_TRUE(cla.observed_order);
   EXPECT_NEAR(*cla.observed_order, 1.0, 0.15);  // first-order constant-pressure panels
   EXPECT_NEAR(*s.quantities[1].extrapolated, 0.4719, 0.002);
+}
+
+TEST(ConvergeCommand, AStudyWhoseFinestLevelCannotFitIsRefusedBeforeTheFirstLevel) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // 20 levels of ratio 2: the finest at refine 2^19, about 1.7e14 panels.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "flexstab-converge-huge";
+  std::filesystem::create_directories(dir);
+  const std::string cmd = std::string(std::getenv("FLEXSTAB_EXE")) + " converge " + FLEXSTAB_SOURCE_DIR +
+                          "/examples/transport/transport.avl --levels 20 > " + (dir / "log.txt").string() + " 2>&1";
+  const int rc = WEXITSTATUS(std::system(cmd.c_str()));
+  std::ifstream in(dir / "log.txt");
+  const std::string log((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(rc, 3) << log;
+  EXPECT_NE(log.find("level 20 of 20 (refine 5.243e+05"), std::string::npos) << log;
+  EXPECT_NE(log.find("use fewer --levels or a smaller --ratio"), std::string::npos) << log;
+  EXPECT_EQ(log.find("level with"), std::string::npos) << log;  // no level ran
 }

@@ -407,3 +407,43 @@ TEST(PanelSetLofting, TwoSectionsEqualSectionsAtTheLoftedValuesToSecondOrderAndD
   EXPECT_GT(expected, 0.02);
   EXPECT_NEAR((lof - lin) / expected, 1.0, 0.10);
 }
+
+TEST(PanelSet, EstimatedCountIsTheBuiltCountWithoutStripMatching) {
+  // Arrange: the transport (wing, tail and fin; YDUPLICATE; surface-wide and per-section
+  // Nspan) at three refinements, strip matching off (matching only adds strips).
+  const auto g = config::read_avl(std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl");
+  for (double refine : {1.0, 1.5, 2.0}) {
+    geometry::PanelingOptions off;
+    off.refine = refine;
+    off.strip_matching = false;
+    geometry::PanelingOptions on = off;
+    on.strip_matching = true;
+    // Act
+    const double estimate = geometry::estimated_panel_count(g, refine);
+    const auto plain = geometry::build_panels(g, off).size();
+    const auto matched = geometry::build_panels(g, on).size();
+    // Assert: exact, and a lower bound with matching (within 10%).
+    EXPECT_EQ(estimate, static_cast<double>(plain)) << refine;
+    EXPECT_LE(estimate, static_cast<double>(matched)) << refine;
+    EXPECT_GT(estimate, 0.9 * static_cast<double>(matched)) << refine;
+  }
+}
+
+TEST(PanelSet, APanelingThatCannotFitIsRefusedBeforeItIsBuilt) {
+  // refine 10^5 on the transport: 6.5e12 panels, about 2 PiB, beyond any machine (issue 11:
+  // refine 1000 was std::bad_alloc after a minute). Refused at once, naming the count, the
+  // size and what to change.
+  const auto g = config::read_avl(std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl");
+  geometry::PanelingOptions opt;
+  opt.refine = 1e5;
+  try {
+    geometry::build_panels(g, opt);
+    FAIL() << "no refusal";
+  } catch (const AnalysisError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("6.48e+12 panels at refine 100000"), std::string::npos) << m;
+    EXPECT_NE(m.find(" needs "), std::string::npos) << m;
+    EXPECT_NE(m.find("is available"), std::string::npos) << m;
+    EXPECT_NE(m.find("lower paneling.refine"), std::string::npos) << m;
+  }
+}

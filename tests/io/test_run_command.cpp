@@ -450,3 +450,18 @@ TEST(RunCommand, ErrorEstimateWithPerPanelCorrectionsIsAnInputError) {
       << r.output;
   EXPECT_NE(r.output.find("found corrections.aic"), std::string::npos) << r.output;
 }
+
+TEST(RunCommand, AMillionElementStructureIsRefusedBeforeItsMatricesAreAllocated) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // 10^6 elements per half wing: 1.2e7 degrees of freedom, dense, about 10 PiB (issue 11:
+  // was std::bad_alloc). Exit 3 with the size asked for, the size available and the advice.
+  const fs::path dir = fresh_dir("flexstab-run-huge-structure");
+  std::string yaml = straight_wing("  - {name: slow, mach: 0.3, alpha: 1.0, dynamic_pressure: 500}\n");
+  yaml.replace(yaml.find("elements: 12,"), 13, "elements: 1000000,");
+  const Ran r = run_case(dir, yaml);
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("the structure's dense matrices (12000006 degrees of freedom"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("PiB, but "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("use fewer elements or nodes"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "results.h5"));
+}

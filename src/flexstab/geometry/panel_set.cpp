@@ -8,6 +8,7 @@
 
 #include "flexstab/config/avl_model.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/memory.hpp"
 #include "flexstab/core/units.hpp"
 #include "flexstab/geometry/spacing.hpp"
 #include "flexstab/geometry/strip_matching.hpp"
@@ -342,6 +343,26 @@ bool PanelSet::symmetric() const {
   return !mirror.empty() && std::all_of(mirror.begin(), mirror.end(), [](int m) { return m >= 0; });
 }
 
+double estimated_panel_count(const config::AvlGeometry& g, double refine) {
+  double n = 0;
+  for (const auto& s : g.surfaces) {
+    if (s.sections.size() < 2) continue;
+    const double intervals = static_cast<double>(s.sections.size() - 1);
+    double strips = 0;
+    const bool per_section = std::all_of(s.sections.begin(), s.sections.end() - 1,
+                                         [](const auto& sec) { return sec.nspan > 0; });
+    if (s.nspan > 0 && !per_section) {
+      strips = std::max(intervals, std::round(s.nspan * refine));
+    } else {
+      for (std::size_t k = 0; k + 1 < s.sections.size(); ++k)
+        strips += std::max(1.0, std::round(s.sections[k].nspan * refine));
+    }
+    const double chord = std::max(1.0, std::round(s.nchord * refine));
+    n += strips * chord * ((s.yduplicate || g.iysym == 1) ? 2.0 : 1.0);
+  }
+  return n;
+}
+
 PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) {
   if (!(opt.cp_chord_fraction > 0.0 && opt.cp_chord_fraction < 1.0))
     throw InputError(g.file, 0, "control point chord fraction", "a value in (0, 1)",
@@ -358,6 +379,12 @@ PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) 
       throw InputError(g.file, 0, "design variable '" + name + "'",
                        "the name of a DESIGN declared in the geometry", fmt::format("{} deg for an undeclared name", value));
   }
+  // Before any strip or panel is made (issue 11: refine 1000 was std::bad_alloc a minute later).
+  const double count = estimated_panel_count(g, opt.refine);
+  core::require_memory(fmt::format("the paneling of {} ({:.3g} panels at refine {})", g.file, count, opt.refine),
+                       core::bytes_of(count * kPanelBytes),
+                       "lower paneling.refine (or --refine) or the Nchord and Nspan of the largest surfaces "
+                       "(the dense AIC of N panels needs 8 N^2 bytes over all ranks besides)");
   PanelSet ps;
   ps.cp_chord_fraction = opt.cp_chord_fraction;
   // Strip edges of every surface first (Nspan, Sspace, sections), then matched to the other

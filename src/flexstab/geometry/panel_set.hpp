@@ -113,7 +113,17 @@ struct PanelingOptions {
   bool strip_matching = true;
 };
 
-/// Build the panel set of an AVL geometry. Throws InputError for geometry that cannot be
+/// The number of panels build_panels makes at `refine`, counted from Nchord and Nspan before
+/// anything is allocated (strip matching may add a few strips: a slight underestimate). A
+/// double, so that an absurd refine is a large number, not an overflow.
+double estimated_panel_count(const config::AvlGeometry& geometry, double refine);
+
+/// Bytes the panel set holds per panel at its peak (22 double and 2 int arrays, twice while
+/// they grow), for the memory check.
+inline constexpr double kPanelBytes = 2.0 * (22 * 8 + 2 * 4);
+
+/// Build the panel set of an AVL geometry. Refuses (AnalysisError, core/memory.hpp) before
+/// allocating a paneling that cannot fit in this process's available memory. Throws InputError for geometry that cannot be
 /// paneled (zero-width strips, non-streamwise section pairs are fine: side edges are
 /// streamwise by construction). Strip matching, COMPONENT junction checks and the trailing-
 /// line warnings fill paneling_notes and paneling_warnings.

@@ -1,16 +1,18 @@
 #include "flexstab/parallel/memory_estimate.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/memory.hpp"
 
 namespace flexstab::parallel {
+
+using core::add_sat;
+using core::format_bytes;
+using core::mul_sat;
 
 namespace {
 
@@ -23,13 +25,6 @@ std::int64_t max_local(std::int64_t n, int nb, int p) {
   rows += extrablks > 0 ? nb : extra;
   return rows;
 }
-
-// Saturating arithmetic: an absurd N must give "too much", not a wrapped small number.
-std::uint64_t mul_sat(std::uint64_t a, std::uint64_t b) {
-  if (a != 0 && b > UINT64_MAX / a) return UINT64_MAX;
-  return a * b;
-}
-std::uint64_t add_sat(std::uint64_t a, std::uint64_t b) { return b > UINT64_MAX - a ? UINT64_MAX : a + b; }
 
 }  // namespace
 
@@ -56,60 +51,7 @@ MemoryEstimate estimate_lu_memory(std::int64_t n, std::int64_t nrhs, int nprow, 
   return e;
 }
 
-namespace {
-
-/// First unsigned number in a file ("max" or a missing file gives nullopt).
-std::optional<std::uint64_t> read_number(const char* path) {
-  std::ifstream in(path);
-  std::uint64_t v = 0;
-  if (in >> v) return v;
-  return std::nullopt;
-}
-
-/// What the memory cgroup (a Slurm job step, a container) still lets this process use.
-std::optional<std::uint64_t> cgroup_headroom() {
-  // cgroup v2, then v1. A "limit" above 2^60 means unlimited.
-  std::optional<std::uint64_t> limit = read_number("/sys/fs/cgroup/memory.max");
-  std::optional<std::uint64_t> used = read_number("/sys/fs/cgroup/memory.current");
-  if (!limit) {
-    limit = read_number("/sys/fs/cgroup/memory/memory.limit_in_bytes");
-    used = read_number("/sys/fs/cgroup/memory/memory.usage_in_bytes");
-  }
-  if (!limit || *limit >= (std::uint64_t{1} << 60)) return std::nullopt;
-  const std::uint64_t u = used.value_or(0);
-  return *limit > u ? *limit - u : 0;
-}
-
-}  // namespace
-
-std::optional<std::uint64_t> available_memory_bytes() {
-  std::optional<std::uint64_t> avail;
-  std::ifstream in("/proc/meminfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("MemAvailable:", 0) == 0) {
-      std::istringstream s(line.substr(13));
-      std::uint64_t kib = 0;
-      if (s >> kib) avail = kib * 1024;
-      break;
-    }
-  }
-  if (!avail) {
-    const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page > 0) avail = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page);
-  }
-  if (const auto cg = cgroup_headroom()) avail = avail ? std::min(*avail, *cg) : *cg;
-  return avail;
-}
-
-std::string format_bytes(std::uint64_t b) {
-  if (b == UINT64_MAX) return "more than 16 EiB";
-  const char* unit[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  double v = static_cast<double>(b);
-  int k = 0;
-  while (v >= 1024.0 && k < 6) { v /= 1024.0; ++k; }
-  return k == 0 ? fmt::format("{} B", b) : fmt::format("{:.3g} {}", v, unit[k]);
-}
+std::optional<std::uint64_t> available_memory_bytes() { return core::available_memory().least(); }
 
 MemoryCheck check_memory(const MemoryEstimate& e, std::uint64_t available, int ranks_per_node,
                          double headroom) {
@@ -130,12 +72,13 @@ MemoryCheck check_memory(const MemoryEstimate& e, std::uint64_t available, int r
 
 void require_memory(const Communicator& comm, const MemoryEstimate& e, double headroom) {
   const Communicator node = comm.split_shared();
-  const auto avail = available_memory_bytes();
+  const core::AvailableMemory am = core::available_memory();
+  const auto avail = am.least();
   int bad = 0;
   std::string msg;
   if (avail) {
     const MemoryCheck c = check_memory(e, *avail, node.size(), headroom);
-    if (!c.fits) { bad = 1; msg = c.message; }
+    if (!c.fits) { bad = 1; msg = c.message + "; available: " + am.describe(); }
   }
   if (comm.allreduce_max(bad) == 0) return;
   if (msg.empty())  // this node fits but another does not

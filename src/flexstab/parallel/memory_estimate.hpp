@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "flexstab/core/memory.hpp"
 #include "flexstab/parallel/communicator.hpp"
 
 namespace flexstab::parallel {
@@ -32,9 +33,8 @@ struct MemoryEstimate {
 MemoryEstimate estimate_lu_memory(std::int64_t n, std::int64_t nrhs, int nprow, int npcol,
                                   int nb = 64, bool replicated_rhs = true);
 
-/// Memory available to new allocations on this node: MemAvailable from /proc/meminfo,
-/// else sysconf(_SC_AVPHYS_PAGES) * page size, capped by the memory cgroup's remaining
-/// limit when there is one (Slurm job, container); nullopt if nothing is known.
+/// Memory available to new allocations (core::available_memory().least(): the least of
+/// MemAvailable, the memory cgroup's headroom and RLIMIT_AS's); nullopt if nothing is known.
 std::optional<std::uint64_t> available_memory_bytes();
 
 struct MemoryCheck {
@@ -54,7 +54,6 @@ MemoryCheck check_memory(const MemoryEstimate& est, std::uint64_t available, int
 /// passes.
 void require_memory(const Communicator& comm, const MemoryEstimate& est, double headroom = 0.1);
 
-/// "1.5 GiB"-style text.
-std::string format_bytes(std::uint64_t bytes);
+using core::format_bytes;  ///< "1.5 GiB"-style text
 
 }  // namespace flexstab::parallel

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/memory.hpp"
 
 namespace flexstab::structure {
 namespace {
@@ -181,6 +184,14 @@ AssembledModel assemble(const BeamModel& model, MassFormulation f) {
     a.node_map[n].E.topRightCorner<3, 3>() = -cross_matrix(d);
   }
   const int n = 6 * static_cast<int>(a.block_node.size());
+  // The structure is dense: stiffness and mass, their free partitions, the eigensolver's
+  // copies and vectors, the flexibility: about 10 n^2 doubles at the peak of the structure
+  // stage. Refused before the first of them (issue 11: a 10^6-element model was bad_alloc).
+  core::require_memory(fmt::format("the structure's dense matrices ({} degrees of freedom, {} nodes: about 10 n^2 doubles)",
+                                   n, N),
+                       core::bytes_of(10.0 * 8.0 * static_cast<double>(n) * static_cast<double>(n)),
+                       "use fewer elements or nodes (a beam's low modes converge with a few hundred elements per axis), "
+                       "or a reduced external model (structure.external)");
   a.K = Eigen::MatrixXd::Zero(n, n);
   a.M = Eigen::MatrixXd::Zero(n, n);
   auto scatter = [&](Eigen::MatrixXd& G, const std::vector<int>& nodes, const Eigen::MatrixXd& Ke) {

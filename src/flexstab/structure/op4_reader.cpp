@@ -7,6 +7,7 @@
 
 #include "flexstab/core/error.hpp"
 #include "flexstab/core/input_files.hpp"
+#include "flexstab/core/memory.hpp"
 #include "flexstab/structure/fortran_number.hpp"
 
 namespace flexstab::structure {
@@ -134,6 +135,12 @@ Op4Matrix read_one(Lines& in) {
   // writes: tests/data/structure/README.md).
   const long long numbers_per_value = complex ? 2 : 1;
   const long long words_per_value = numbers_per_value * (type == 2 || type == 4 ? 2 : 1);
+  // Held dense: a header asking for more than fits is refused before the allocation.
+  core::require_memory(in.file() + ":" + std::to_string(head_line) + ": " + where + " (" + std::to_string(nrow) + " x " +
+                           std::to_string(ncol) + (complex ? ", complex" : "") + ", held dense)",
+                       core::bytes_of(8.0 * static_cast<double>(numbers_per_value) * static_cast<double>(nrow) *
+                                      static_cast<double>(ncol)),
+                       "write a smaller matrix (a reduced model: flexibility or modes at the grids the splines use)");
   Eigen::MatrixXd re = Eigen::MatrixXd::Zero(nrow, ncol);
   Eigen::MatrixXd im = complex ? Eigen::MatrixXd::Zero(nrow, ncol) : Eigen::MatrixXd();
 
