@@ -379,3 +379,61 @@ TEST(CommandLine, NegativeOrNonFiniteMachIsRefusedNotReplacedByTheFilesMach) {
   const int rc = std::system((exe + " aero " + geo + " --alpha nan > " + out + " 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }
+
+namespace {
+// Dense OUTPUT4 text of one real double matrix, 1P,3E23.16 (the format NASTRAN writes).
+std::string op4_matrix(const std::string& name, const Eigen::MatrixXd& A) {
+  std::string s;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%8d%8d%8d%8d%-8s", int(A.cols()), int(A.rows()), 2, 2, name.c_str());
+  s += std::string(buf) + "1P,3E23.16\n";
+  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+    std::snprintf(buf, sizeof buf, "%8d%8d%8d\n", int(j + 1), 1, int(A.rows()));
+    s += buf;
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      std::snprintf(buf, sizeof buf, "%23.16E", A(i, j));
+      s += buf;
+      if (i % 3 == 2 || i + 1 == A.rows()) s += "\n";
+    }
+  }
+  std::snprintf(buf, sizeof buf, "%8d%8d%8d\n%23.16E\n", int(A.cols() + 1), 1, 1, 1.0);
+  return s + buf;
+}
+}  // namespace
+
+TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) {
+  // Arrange: an OP4 file with the stiffness, the mass and a 4 x 4 node table (id, x, y, z)
+  // of a four-node model; one case names the node matrix, the other gives no positions.
+  const fs::path dir = fs::temp_directory_path() / "flexstab-case-tests";
+  fs::create_directories(dir);
+  Eigen::MatrixXd nodes(4, 4);
+  nodes << 11, 0, 0, 0, 12, 1, 0, 0, 13, 0, 1, 0, 14, 1, 1, 0;
+  std::ofstream(dir / "model.op4") << op4_matrix("KGG", 1e6 * Eigen::MatrixXd::Identity(24, 24))
+                                   << op4_matrix("MGG", 2.0 * Eigen::MatrixXd::Identity(24, 24)) << op4_matrix("NODES", nodes);
+  auto with = [&](const std::string& external) {
+    return replace(kInline, "conditions:", "structure:\n  external: {format: op4, files: [" + (dir / "model.op4").string() +
+                                               "], stiffness: KGG, mass: MGG" + external +
+                                               "}\n  clamp: {grid: 11}\n  splines:\n    - {surface: wing, grids: [11, 12, "
+                                               "13, 14]}\nconditions:");
+  };
+  // Act
+  const auto c = config::read_case(write_case("op4_nodes.yaml", with(", nodes_matrix: NODES")));
+  // Assert: accepted with the positions of the matrix; refused at the line of `external`
+  // without them, saying what is missing and the two ways to give it.
+  ASSERT_TRUE(c.structure && c.structure->assembled);
+  EXPECT_EQ(c.structure->assembled->dof_count(), 24);
+  EXPECT_EQ(c.structure->plates[0].nodes, (std::vector<int>{0, 1, 2, 3}));
+  const auto path = write_case("op4_bare.yaml", with(""));
+  try {
+    config::read_case(path);
+    FAIL() << "no error without node positions";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 16);  // external: (line 15 is structure:)
+    EXPECT_NE(m.find("case.structure.external"), std::string::npos) << m;
+    EXPECT_NE(m.find("nodes: FILE.csv"), std::string::npos) << m;
+    EXPECT_NE(m.find("nodes_matrix: NAME"), std::string::npos) << m;
+    EXPECT_NE(m.find("OP4 files hold matrices only"), std::string::npos) << m;
+  }
+}

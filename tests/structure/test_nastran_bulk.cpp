@@ -321,3 +321,28 @@ TEST(NastranBulk, Spc1ThruAndSuportAreRecorded) {
   EXPECT_EQ(b.beam.axis_count(), 1);
   EXPECT_THROW(parse_nastran_bulk(deck + "SPC1,8,1,9\n", "spc to nothing"), InputError);
 }
+
+TEST(NastranBulk, ACardWhoseNameIsMissingIsRefusedAtItsOwnLine) {
+  // Arrange: grid 3's free-field line without its name (line 3): NASTRAN reads a line with
+  // an empty first field as a continuation, so it would join GRID 2 and vanish, and the
+  // error would come only at the CBAR that uses grid 3 (issue 11).
+  std::string deck = cantilever_deck("0.,0.,1.", 4);
+  const std::string line = "GRID,3,,";
+  const std::size_t at = deck.find(line);
+  ASSERT_NE(at, std::string::npos);
+  deck.replace(at, line.size(), ",3,,");
+  // Act / Assert: refused at line 3, naming the card it joined and the way out.
+  try {
+    parse_nastran_bulk(deck, "deck");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    const std::string m = e.what();
+    EXPECT_NE(m.find("GRID 2 data value 9"), std::string::npos) << m;
+    EXPECT_NE(m.find("is a card name missing?"), std::string::npos) << m;
+    EXPECT_NE(m.find("found '3'"), std::string::npos) << m;
+  }
+  // A real continuation is still read: the CONM2 inertia line with an empty first field.
+  const std::string tip = "CONM2,100,5,,2.0\n,1.5,,1.0,,,0.5\n";
+  EXPECT_NO_THROW(parse_nastran_bulk(cantilever_deck("0.,0.,1.", 4, tip), "conm2"));
+}

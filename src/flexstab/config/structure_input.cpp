@@ -147,6 +147,12 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
         const Node fs = e["files"];
         if (!fs.node.IsSequence() || fs.node.size() == 0) fs.fail("a list of OP4 files", fs.found());
         for (std::size_t i = 0; i < fs.node.size(); ++i) f.op4.push_back((base / fs.at(i).text()).string());
+        // OP4 files hold matrices only: where the nodes are (what the splines and the mass
+        // properties need) comes from the case, as a CSV file or as one more OP4 matrix.
+        if (e.has("nodes") == e.has("nodes_matrix"))
+          e.fail("the node positions an OP4 model lacks: nodes: FILE.csv (id, x, y, z per line) or nodes_matrix: NAME "
+                 "(an n x 4 matrix id, x, y, z in the OP4 files), one of them",
+                 e.has("nodes") ? "both" : "neither (OP4 files hold matrices only)");
         f.nodes_csv = file(e, "nodes");
         f.nodes_matrix = e.has("nodes_matrix") ? e["nodes_matrix"].text() : "";
         f.dofs_csv = file(e, "dofs");

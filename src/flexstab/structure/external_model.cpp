@@ -373,7 +373,8 @@ ExternalModel load_external_op4(const ExternalOp4Files& files) {
   ExternalModel m;
   m.source = source;
   if (!files.nodes_csv.empty() == !files.nodes_matrix.empty())
-    throw InputError(source, 0, "nodes", "exactly one of nodes_csv and nodes_matrix", files.nodes_csv.empty() ? "neither" : "both");
+    throw InputError(source, 0, "nodes", "the node positions (a nodes CSV file or a nodes matrix), exactly one of them",
+                     files.nodes_csv.empty() ? "neither (OP4 files hold matrices only)" : "both");
   if (!files.nodes_csv.empty()) set_nodes(m, read_csv_matrix(files.nodes_csv), files.nodes_csv);
   else set_nodes(m, get(files.nodes_matrix), source + " matrix " + files.nodes_matrix);
   if (!files.dofs_csv.empty()) set_dofs(m, pairs_of(read_csv_matrix(files.dofs_csv), files.dofs_csv), files.dofs_csv);

@@ -268,6 +268,29 @@ int element_id(Deck& d, const Card& c) {
   return eid;
 }
 
+// The data fields of each fixed-length card read (QRG, MSC Nastran 2021: GRID 8; CORD2R 11;
+// MAT1 12; PBAR 19; CBAR 16; CBEAM 18; CONM2 14; RBAR 9). A value past them came from a line
+// the reader joined to the card: in free field, a line whose first field is empty continues
+// the card before it, so a card name left out (",101,,0.,0.,0.") would otherwise vanish into
+// the previous card and be missed only where it is used, far below (issue 11).
+int data_fields(const std::string& card) {
+  static const std::map<std::string, int> n = {{"GRID", 8},  {"CORD2R", 11}, {"MAT1", 12}, {"PBAR", 19},
+                                               {"CBAR", 16}, {"CBEAM", 18},  {"CONM2", 14}, {"RBAR", 9}};
+  const auto it = n.find(card);
+  return it == n.end() ? -1 : it->second;
+}
+
+void refuse_extra_fields(const Card& c) {
+  const int n = data_fields(c.name());
+  if (n < 0) return;
+  for (int k = n; k < c.size(); ++k)
+    if (!c.blank(k))
+      c.fail(k, "data value " + std::to_string(k + 1),
+             "nothing past the card's " + std::to_string(n) +
+                 " data fields (a line whose first field is empty continues the card before it: is a card name missing?)",
+             "'" + c.text(k) + "'");
+}
+
 void read_card(Deck& d, const Card& c) {
   const std::string& n = c.name();
   if (n == "GRID") {
@@ -760,7 +783,11 @@ BulkModel parse_nastran_bulk(const std::string& text, const std::string& source)
   Deck d;
   d.src = source;
   const std::vector<RawCard> cards = split_cards(text, source);
-  for (const RawCard& r : cards) read_card(d, Card(r, source));
+  for (const RawCard& r : cards) {
+    const Card c(r, source);
+    refuse_extra_fields(c);
+    read_card(d, c);
+  }
   if (d.elements.empty()) throw InputError(source, 0, "elements", "at least one CBAR or CBEAM", "none");
   return Builder(d).build();
 }
