@@ -1,2 +1,3 @@
 flexstab_add_test(test_panel_set SOURCES test_panel_set.cpp)
 flexstab_add_test(test_strip_matching SOURCES test_strip_matching.cpp)
+flexstab_add_test(test_panel_checks SOURCES test_panel_checks.cpp)

@@ -191,7 +191,20 @@ AicSystem::AicSystem(const geometry::PanelSet& ps, double mach, const AicOptions
     if (!a.all_finite())
       throw AnalysisError(fmt::format(
           "{} AIC at Mach {} has non-finite entries (a control point on a singular line of a panel)", what, mach));
-    auto lu = std::make_unique<parallel::LuSolver>(std::move(a), fmt::format("{} AIC at Mach {}", what, mach));
+    std::unique_ptr<parallel::LuSolver> lu;
+    try {
+      lu = std::make_unique<parallel::LuSolver>(std::move(a), fmt::format("{} AIC at Mach {}", what, mach));
+    } catch (const parallel::SingularMatrixError& e) {
+      // Name the panel the column stands for: a singular AIC is a geometry the panel checks
+      // (geometry/panel_checks.hpp) did not catch.
+      const int p = l.col_panel[static_cast<std::size_t>(e.column() - 1)];
+      const auto& st = ps.strips[static_cast<std::size_t>(ps.strip[static_cast<std::size_t>(p)])];
+      throw AnalysisError(fmt::format(
+          "{}: the pivot of panel {} (surface {}, control point ({:.6g}, {:.6g}, {:.6g})) vanished: its influence is a "
+          "combination of other panels' (surfaces that coincide or cross, a control point on another surface); check "
+          "the geometry there",
+          e.what(), p, ps.surfaces[static_cast<std::size_t>(st.surface)].name, ps.cpx[p], ps.cpy[p], ps.cpz[p]));
+    }
     const double t2 = MPI_Wtime();
     timings_.assembly += comm_->allreduce_max(t1 - t0);
     timings_.factorization += comm_->allreduce_max(t2 - t1);

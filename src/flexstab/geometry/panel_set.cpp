@@ -10,6 +10,7 @@
 #include "flexstab/core/error.hpp"
 #include "flexstab/core/memory.hpp"
 #include "flexstab/core/units.hpp"
+#include "flexstab/geometry/panel_checks.hpp"
 #include "flexstab/geometry/spacing.hpp"
 #include "flexstab/geometry/strip_matching.hpp"
 
@@ -385,6 +386,7 @@ PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) 
                        core::bytes_of(count * kPanelBytes),
                        "lower paneling.refine (or --refine) or the Nchord and Nspan of the largest surfaces "
                        "(the dense AIC of N panels needs 8 N^2 bytes over all ranks besides)");
+  check_mirror_planes(g);
   PanelSet ps;
   ps.cp_chord_fraction = opt.cp_chord_fraction;
   // Strip edges of every surface first (Nspan, Sspace, sections), then matched to the other
@@ -419,6 +421,7 @@ PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) 
     }
   }
   if (ps.size() == 0) throw InputError(g.file, 0, "SURFACE", "at least one surface", "none");
+  check_panels(g, ps);
   find_mirrors(ps);
   const auto lines = trailing_line_warnings(g, ps, opt.strip_matching);
   ps.paneling_warnings.insert(ps.paneling_warnings.end(), lines.begin(), lines.end());

@@ -31,9 +31,9 @@ LuSolver::LuSolver(DistMatrix a, std::string what) : a_(std::move(a)), what_(std
     throw std::logic_error(fmt::format("LuSolver: pdgetrf rejected argument {} for {}", -worst_arg, what_));
   info = comm.allreduce_max(info);
   if (info > 0)
-    throw AnalysisError(fmt::format(
-        "{} ({} x {}) is singular: zero pivot in column {} (1-based; pdgetrf info = {})",
-        what_, a_.rows(), a_.cols(), info, info));
+    throw SingularMatrixError(fmt::format("{} ({} x {}) is singular: zero pivot in column {} (1-based; pdgetrf info = {})",
+                                          what_, a_.rows(), a_.cols(), info, info),
+                              info);
   // Diagonal of U: each rank scans the diagonal entries it owns.
   double dmin = std::numeric_limits<double>::infinity(), dmax = 0.0;
   for (int k = 0; k < a_.rows(); ++k)

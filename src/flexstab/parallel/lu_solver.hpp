@@ -12,9 +12,21 @@
 #include <string>
 #include <vector>
 
+#include "flexstab/core/error.hpp"
 #include "flexstab/parallel/dist_matrix.hpp"
 
 namespace flexstab::parallel {
+
+/// pdgetrf met an exactly zero pivot: the column (1-based) it was in, for callers that can
+/// name what the column stands for (aero/aic_system.cpp names the panel and its surface).
+class SingularMatrixError : public AnalysisError {
+ public:
+  SingularMatrixError(const std::string& what, int column) : AnalysisError(what), column_(column) {}
+  int column() const { return column_; }
+
+ private:
+  int column_;
+};
 
 class LuSolver {
  public:
