@@ -18,7 +18,7 @@ config::AvlGeometry load_geometry(const std::string& path, bool skip_bodies) {
 
 double command_mach(const std::optional<double>& option, const config::AvlGeometry& geo) {
   const double mach = option ? *option : geo.mach;
-  config::check_mach(mach, option ? "--mach" : geo.file + ": Mach");
+  config::check_mach(mach, option ? "--mach" : geo.mach_line > 0 ? geo.file + ":" + std::to_string(geo.mach_line) : geo.file);
   return mach;
 }
 

@@ -40,7 +40,7 @@ function(flexstab_add_test name)
 endfunction()
 
 # Each module's tests live in their own folder; a folder's CMakeLists lists its files.
-set(FLEXSTAB_TEST_DIRS "core;config;kernels;geometry;aero;analysis;io;structure;pipeline;validation;mpi"
+set(FLEXSTAB_TEST_DIRS "core;config;kernels;geometry;aero;analysis;io;structure;pipeline;validation;mpi;inputs"
     CACHE STRING "test folders to build (all by default)")
 foreach(dir ${FLEXSTAB_TEST_DIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

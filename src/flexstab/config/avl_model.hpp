@@ -74,6 +74,7 @@ struct AvlGeometry {
   std::string file;     ///< the name the file was read under
   std::string title;
   double mach = 0.0;
+  int mach_line = 0;  ///< line of the header's Mach (0: inline geometry)
   int iysym = 0, izsym = 0;  ///< -1, 0 or 1
   double zsym = 0.0;
   double sref = 0.0, cref = 0.0, bref = 0.0;

@@ -14,6 +14,7 @@
 
 #include "flexstab/core/error.hpp"
 #include "flexstab/core/input_files.hpp"
+#include "flexstab/core/text_check.hpp"
 
 namespace flexstab::config {
 
@@ -50,7 +51,7 @@ std::string strip_comment(const std::string& raw) {
   return trim(raw);
 }
 
-std::vector<Line> significant_lines(std::istream& in) {
+std::vector<Line> significant_lines(std::istream& in, const std::string& file) {
   std::vector<Line> out;
   std::string raw;
   int no = 0;
@@ -59,6 +60,7 @@ std::vector<Line> significant_lines(std::istream& in) {
     if (no == 1 && raw.size() >= 3 && static_cast<unsigned char>(raw[0]) == 0xEF &&
         static_cast<unsigned char>(raw[1]) == 0xBB && static_cast<unsigned char>(raw[2]) == 0xBF)
       raw.erase(0, 3);
+    core::refuse_binary(raw, file, no, "an AVL geometry file (text)");
     std::string t = strip_comment(raw);
     if (!t.empty()) out.push_back({no, std::move(t)});
   }
@@ -242,6 +244,7 @@ class Parser {
 
     const Line& m = data_line(title_line, "Mach", "the Mach line after the title");
     g_.mach = numbers(m, "header", {"Mach"}, 1)[0];
+    g_.mach_line = m.no;
     if (g_.mach < 0) fail(m.no, "header Mach", "Mach >= 0", num(g_.mach));
 
     const Line& s = data_line(m.no, "iYsym", "the line 'iYsym iZsym Zsym'");
@@ -630,7 +633,7 @@ class Parser {
 AvlGeometry parse_avl(std::istream& in, const std::string& file_name,
                       const AvlReadOptions& options) {
   fs::path base = fs::path(file_name).parent_path();
-  Parser p(significant_lines(in), file_name, base, options);
+  Parser p(significant_lines(in, file_name), file_name, base, options);
   return p.run();
 }
 

@@ -8,6 +8,7 @@
 
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
+#include "flexstab/config/inertia_check.hpp"
 #include "flexstab/config/input_fingerprint.hpp"
 #include "flexstab/core/input_files.hpp"
 #include "flexstab/config/yaml_node.hpp"
@@ -57,6 +58,8 @@ AvlSection inline_section(const Node& n) {
       k.name = c["name"].text();
       k.gain = c.number_or("gain", 1.0);
       k.xhinge = c["xhinge"].number();
+      // As AVL's CONTROL Xhinge: x/c of the hinge, negative for a leading-edge control.
+      if (std::abs(k.xhinge) > 1.0) c["xhinge"].fail("-1 <= xhinge <= 1 (a fraction of the chord)", c["xhinge"].found());
       k.hinge_vector = c.has("hinge") ? c["hinge"].vec3() : Vec3{0, 0, 0};
       k.sgn_dup = c.number_or("sgn_dup", 1.0);
       k.line = c.line();
@@ -71,9 +74,9 @@ AvlGeometry inline_geometry(const Node& g) {
   AvlGeometry out;
   out.file = g.file;
   out.title = g.has("title") ? g["title"].text() : "";
-  out.sref = g["sref"].number();
-  out.cref = g["cref"].number();
-  out.bref = g["bref"].number();
+  out.sref = g["sref"].positive();
+  out.cref = g["cref"].positive();
+  out.bref = g["bref"].positive();
   out.xyzref = g.has("ref") ? g["ref"].vec3() : Vec3{0, 0, 0};
   out.cdp = g.number_or("cdp", 0.0);
   const Node ss = g["surfaces"];
@@ -134,6 +137,19 @@ TrimInput read_trim(const Node& t, const core::UnitSystem& u) {
 
 /// The Cartesian grid of a `sweep:` block, Mach-major. A Mach number linear theory cannot
 /// take is kept: the sweep records those cases as failed and goes on.
+/// A control named in a condition or a sweep must be one the geometry declares (CONTROL
+/// lines): refused here, with its line, rather than when the condition is solved.
+void known_control(const Node& at, const std::string& name, const AvlGeometry& g) {
+  std::set<std::string> all;
+  for (const auto& s : g.surfaces)
+    for (const auto& sec : s.sections)
+      for (const auto& k : sec.controls) all.insert(k.name);
+  if (all.count(name)) return;
+  std::string list;
+  for (const auto& n : all) list += (list.empty() ? "" : ", ") + n;
+  at.fail("one of the geometry's controls (" + (list.empty() ? std::string("none declared") : list) + ")", "'" + name + "'");
+}
+
 void expand_sweep(const Node& sw, CaseInput& c, std::set<std::string>& names) {
   sw.only({"mach", "alpha", "beta", "p", "q", "r", "controls", "altitude", "dynamic_pressure", "mass", "cg_x", "trim"});
   if (sw.has("altitude") && sw.has("dynamic_pressure")) sw["altitude"].fail("either altitude or dynamic_pressure", "both");
@@ -161,6 +177,7 @@ void expand_sweep(const Node& sw, CaseInput& c, std::set<std::string>& names) {
     const Node cs = sw["controls"];
     if (!cs.node.IsMap()) cs.fail("a mapping NAME: list of degrees", cs.found());
     for (const auto& kv : cs.node) {
+      known_control(cs[kv.first.Scalar()], kv.first.Scalar(), c.geometry);
       control_names.push_back(kv.first.Scalar());
       lists.push_back(number_list(Node{c.file, kv.second, cs.path + "." + kv.first.Scalar()}));
     }
@@ -279,7 +296,17 @@ void read_corrections(const Node& k, const fs::path& base, CaseInput& c) {
     if (!k.has(key)) return;
     const Node m = k[key];
     m.mapping();
-    for (const auto& kv : m.node) out.emplace_back(kv.first.Scalar(), m[kv.first.Scalar()].number());
+    for (const auto& kv : m.node) {
+      const std::string name = kv.first.Scalar();
+      bool known = false;
+      std::string names;
+      for (const auto& s : c.geometry.surfaces) {
+        known = known || s.name == name;
+        names += (names.empty() ? "" : ", ") + s.name;
+      }
+      if (!known) m[name].fail("a surface of the geometry (" + names + ")", "'" + name + "'");
+      out.emplace_back(name, m[name].number());
+    }
   };
   by_surface("incidence", c.corrections.incidence_deg);
   by_surface("incidence_factors", c.corrections.incidence_factor);
@@ -332,13 +359,7 @@ MassInput read_mass(const Node& m, const core::UnitSystem& u) {
     J(0, 0) = j["Ixx"].number() * s, J(1, 1) = j["Iyy"].number() * s, J(2, 2) = j["Izz"].number() * s;
     // Ixz as the integral of x z dm (geometry or body axes alike); the tensor holds -Ixz.
     J(0, 2) = J(2, 0) = -j.number_or("Ixz", 0.0) * s;
-    const Eigen::Vector3d p = J.selfadjointView<Eigen::Lower>().eigenvalues();  // ascending
-    if (p.minCoeff() <= 0) j.fail("a positive definite inertia tensor", "one that is not");
-    // A real mass distribution has principal moments obeying I1 + I2 >= I3 (each is a sum of
-    // two squared distances); a planar one meets it with equality, so a relative tolerance.
-    if (p(0) + p(1) < p(2) * (1.0 - 1e-6))
-      j.fail("principal moments with I1 + I2 >= I3 (a real mass distribution)",
-             fmt::format("principal moments {:.6g}, {:.6g}, {:.6g} kg m^2", p(0), p(1), p(2)));
+    check_inertia(j, J);
     out.inertia = J;
   }
   return out;
@@ -437,7 +458,24 @@ CaseInput read_case(const std::string& path) {
       c.forces = *m;
     }
   }
-  if (top.has("structure")) c.structure = read_structure(c.file, top["structure"].node, c.units);
+  if (top.has("structure")) {
+    c.structure = read_structure(c.file, top["structure"].node, c.units);
+    // Each axis and spline loads a surface by name: a name the geometry lacks would leave
+    // that surface rigid without a word (the axis carrying no air load), so it is refused here.
+    std::string names;
+    for (const auto& s : c.geometry.surfaces) names += (names.empty() ? "" : ", ") + s.name;
+    auto known = [&](const Node& n) {
+      if (!n.has("surface")) return;
+      const std::string want = n["surface"].text();
+      for (const auto& s : c.geometry.surfaces)
+        if (s.name == want) return;
+      n["surface"].fail("a surface of the geometry (" + names + ")", "'" + want + "'");
+    };
+    const Node st = top["structure"];
+    for (const char* list : {"axes", "splines"})
+      if (st.has(list) && st[list].node.IsSequence())
+        for (std::size_t i = 0; i < st[list].node.size(); ++i) known(st[list].at(i));
+  }
   if (top.has("mass")) c.mass = read_mass(top["mass"], c.units);
   if (top.has("corrections")) read_corrections(top["corrections"], base, c);
   if (c.error_estimate) {
@@ -502,8 +540,11 @@ CaseInput read_case(const std::string& path) {
     if (n.has("controls")) {
       const Node cs = n["controls"];
       if (!cs.node.IsMap()) cs.fail("a mapping NAME: degrees", cs.found());
-      for (const auto& kv : cs.node)
-        ci.controls_deg.emplace_back(kv.first.Scalar(), Node{c.file, kv.second, cs.path + "." + kv.first.Scalar()}.number());
+      for (const auto& kv : cs.node) {
+        const Node v{c.file, kv.second, cs.path + "." + kv.first.Scalar()};
+        known_control(v, kv.first.Scalar(), c.geometry);
+        ci.controls_deg.emplace_back(kv.first.Scalar(), v.number());
+      }
     }
     c.conditions.push_back(ci);
   }

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "flexstab/core/atmosphere.hpp"
+#include "flexstab/config/inertia_check.hpp"
 #include "flexstab/config/yaml_node.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/core/units.hpp"
@@ -133,6 +134,12 @@ DerivativeSetInput read_derivative_set(const std::string& path) {
   in.mass.Ixz = ms.has("Ixz") ? ms["Ixz"].number() * u.inertia() : 0.0;
   if (!(in.mass.Ixx * in.mass.Izz > in.mass.Ixz * in.mass.Ixz))
     ms["Ixz"].fail("|Ixz| < sqrt(Ixx Izz) (a positive-definite inertia)", ms["Ixz"].found());
+  {
+    Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+    J(0, 0) = in.mass.Ixx, J(1, 1) = in.mass.Iyy, J(2, 2) = in.mass.Izz;
+    J(0, 2) = J(2, 0) = -in.mass.Ixz;
+    check_inertia(ms, J);
+  }
   const std::string axes = ms.has("axes") ? ms["axes"].text() : "stability";
   if (axes != "stability" && axes != "body") ms["axes"].fail("stability or body", ms["axes"].found());
   if (axes == "body") {

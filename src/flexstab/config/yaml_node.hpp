@@ -98,7 +98,7 @@ struct Node {
       if (!keys.count(k)) {
         std::string list;
         for (const auto& s : keys) list += (list.empty() ? "" : ", ") + s;
-        throw InputError(file, kv.first.Mark().line + 1, path + "." + k, "one of: " + list, "unknown key");
+        throw InputError(file, kv.first.Mark().line + 1, path + "." + k, "one of: " + list, "'" + k + "' (an unknown key)");
       }
     }
   }

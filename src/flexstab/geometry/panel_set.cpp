@@ -398,7 +398,7 @@ PanelSet build_panels(const config::AvlGeometry& g, const PanelingOptions& opt) 
       throw InputError(g.file, s.line, "SURFACE " + s.name, "at least 2 SECTIONs",
                        fmt::format("{}", s.sections.size()));
     if (s.yduplicate && g.iysym == 1)
-      throw InputError(g.file, s.line, "YDUPLICATE", "no YDUPLICATE when iYsym = 1",
+      throw InputError(g.file, s.line, "SURFACE " + s.name + " YDUPLICATE", "no YDUPLICATE when iYsym = 1",
                        "both (the surface would be mirrored twice)");
     edges[b].t = span_nodes(s, opt.refine, g.file);
     for (const auto& t : edges[b].t) {

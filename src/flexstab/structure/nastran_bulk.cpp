@@ -12,6 +12,7 @@
 
 #include "flexstab/core/error.hpp"
 #include "flexstab/core/input_files.hpp"
+#include "flexstab/core/text_check.hpp"
 #include "flexstab/structure/fortran_number.hpp"
 
 namespace flexstab::structure {
@@ -53,6 +54,7 @@ std::vector<RawCard> split_cards(const std::string& text, const std::string& src
     std::istringstream in(text);
     for (std::string l; std::getline(in, l);) {
       if (!l.empty() && l.back() == '\r') l.pop_back();
+      core::refuse_binary(l, src, static_cast<int>(lines.size()) + 1, "a NASTRAN bulk-data file (text)");
       lines.push_back(l);
     }
   }

@@ -1,0 +1,6 @@
+title: corpus case
+units: SI
+geometry: nowhere.avl
+paneling: {refine: 1.0}
+conditions:
+  - {name: a, mach: 0.3, alpha: 2.0, controls: {flap: 1.0}}
