@@ -11,6 +11,15 @@ endif()
 
 option(FLEXSTAB_BUILD_TESTS "Build the test suite" ON)
 option(FLEXSTAB_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (tests/fuzz, clang only): every flexstab target is built with coverage
+# instrumentation for the fuzzer (the `fuzz` preset adds ASan and UBSan; tools/fuzz.sh).
+option(FLEXSTAB_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(FLEXSTAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FLEXSTAB_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -63,4 +72,7 @@ if(FLEXSTAB_BUILD_TESTS)
 endif()
 if(FLEXSTAB_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FLEXSTAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

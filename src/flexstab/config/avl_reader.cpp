@@ -536,8 +536,9 @@ class Parser {
     const std::string path = p.lexically_normal().string();
     std::error_code ec;
     std::ifstream in;
-    if (!fs::is_directory(p, ec)) in.open(p);
-    if (!in)
+    // A regular file only: a device (/dev/zero) or a FIFO would be read for ever.
+    if (fs::is_regular_file(p, ec)) in.open(p);
+    if (!in.is_open() || !in)
       fail(d.no, "AFILE filename", "a readable airfoil coordinate file", quote(path) + " (not found)");
     core::note_input_file(path);
     const AirfoilCoordinates c = read_airfoil_coordinates(in, path);
@@ -640,8 +641,8 @@ AvlGeometry parse_avl(std::istream& in, const std::string& file_name,
 AvlGeometry read_avl(const std::string& path, const AvlReadOptions& options) {
   std::error_code ec;
   std::ifstream in;
-  if (!fs::is_directory(path, ec)) in.open(path);
-  if (!in) throw InputError(path, 0, "file", "a readable AVL geometry file", "cannot open it");
+  if (fs::is_regular_file(path, ec)) in.open(path);  // not a directory, device or FIFO
+  if (!in.is_open() || !in) throw InputError(path, 0, "file", "a readable AVL geometry file", "cannot open it");
   core::note_input_file(path);
   return parse_avl(in, path, options);
 }

@@ -426,7 +426,9 @@ CaseInput read_case(const std::string& path) {
     const fs::path avl = base / geo.text();
     AvlReadOptions opt;
     opt.skip_bodies = top.has("skip_bodies") && top["skip_bodies"].flag();
-    if (!fs::exists(avl)) geo.fail("an existing .avl file (relative to the case file)", "'" + avl.string() + "'");
+    // error_code forms: a name the file system refuses (too long, say) is this input error too.
+    std::error_code ec;
+    if (!fs::is_regular_file(avl, ec)) geo.fail("an existing .avl file (relative to the case file)", "'" + avl.string() + "'");
     c.geometry = read_avl(avl.string(), opt);
   } else if (geo.node.IsMap()) {
     c.geometry = inline_geometry(geo);
@@ -556,8 +558,9 @@ CaseInput read_case(const std::string& path) {
       c.output_directory = (base / o["directory"].text()).string();
       // A results folder outside the case's own folder is allowed, but said: a typo in a
       // relative path (../../) would otherwise write somewhere unexpected without notice.
-      const fs::path rel = fs::weakly_canonical(fs::absolute(c.output_directory))
-                               .lexically_relative(fs::weakly_canonical(fs::absolute(base.empty() ? "." : base)));
+      std::error_code ec;
+      const fs::path rel = fs::weakly_canonical(fs::absolute(c.output_directory, ec), ec)
+                               .lexically_relative(fs::weakly_canonical(fs::absolute(base.empty() ? "." : base, ec), ec));
       if (rel.empty() || *rel.begin() == "..")
         c.warnings.push_back(fmt::format("{}:{}: output.directory: {} lies outside the case file's folder; results are "
                                          "written there", c.file, o["directory"].line(), c.output_directory));

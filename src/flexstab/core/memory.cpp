@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -72,7 +73,7 @@ std::uint64_t bytes_of(double b) {
 
 std::optional<std::uint64_t> AvailableMemory::least() const {
   std::optional<std::uint64_t> m;
-  for (const auto& v : {mem_available, cgroup, address_space})
+  for (const auto& v : {mem_available, cgroup, address_space, user_limit})
     if (v) m = m ? std::min(*m, *v) : *v;
   return m;
 }
@@ -87,6 +88,7 @@ std::string AvailableMemory::describe() const {
   add("MemAvailable", mem_available);
   add("cgroup memory.max less use", cgroup);
   add("RLIMIT_AS less VmSize", address_space);
+  add("FLEXSTAB_MEMORY_LIMIT", user_limit);
   return fmt::format("{} (the least of {})", format_bytes(*m), parts);
 }
 
@@ -99,6 +101,13 @@ AvailableMemory available_memory() {
   }
   a.cgroup = cgroup_headroom();
   a.address_space = address_space_headroom();
+  if (const char* env = std::getenv("FLEXSTAB_MEMORY_LIMIT")) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    const double scale = (*end == 'K' || *end == 'k') ? 1024.0 : (*end == 'M' || *end == 'm') ? 1048576.0
+                         : (*end == 'G' || *end == 'g') ? 1073741824.0 : 1.0;
+    if (end != env && v > 0) a.user_limit = bytes_of(v * scale);
+  }
   return a;
 }
 

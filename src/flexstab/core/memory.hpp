@@ -11,10 +11,12 @@
 namespace flexstab::core {
 
 /// What bounds new allocations, each when known: MemAvailable (/proc/meminfo), the memory
-/// cgroup's limit less its usage (cgroup v2 memory.max - memory.current, or v1), and the
-/// address-space limit (RLIMIT_AS) less this process's virtual size (VmSize).
+/// cgroup's limit less its usage (cgroup v2 memory.max - memory.current, or v1), the
+/// address-space limit (RLIMIT_AS) less this process's virtual size (VmSize), and the
+/// environment's FLEXSTAB_MEMORY_LIMIT (bytes, or with a K, M or G suffix: a cap of one's
+/// own, e.g. to leave room beside other jobs; the fuzz targets set it).
 struct AvailableMemory {
-  std::optional<std::uint64_t> mem_available, cgroup, address_space;
+  std::optional<std::uint64_t> mem_available, cgroup, address_space, user_limit;
   /// The least of those known; nullopt when none is.
   std::optional<std::uint64_t> least() const;
   /// "12.3 GiB (the least of MemAvailable 12.3 GiB, cgroup memory.max 16 GiB)".

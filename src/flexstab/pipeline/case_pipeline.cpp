@@ -200,7 +200,9 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   const double q = air->dynamic_pressure, dq = 1e-4 * std::max(q, 1.0);
   const std::pair<const char*, const Eigen::MatrixXd*> supports[] = {{"SE free-free", &flex_->free_free},
                                                                      {"SE fixed-free", &flex_->fixed_free}};
-  for (const auto& [name, G] : supports) {
+  for (const auto& [name, support] : supports) {
+    // A plain pointer: the lambdas below capture it (clang 14 cannot capture a structured binding).
+    const Eigen::MatrixXd* G = support;
     const double qD = G == &flex_->free_free ? s.divergence_free_free : s.divergence_fixed_free;
     // With vortex forces the elastic airplane is linear about a state: it is linearized at
     // the condition, and again at each trimmed state (analysis::analyse_column).

@@ -226,7 +226,10 @@ std::vector<Op4Matrix> read_op4(const std::string& path) {
   core::note_input_file(path);
   std::stringstream ss;
   ss << f.rdbuf();
-  const std::string text = ss.str();
+  return parse_op4(ss.str(), path);
+}
+
+std::vector<Op4Matrix> parse_op4(const std::string& text, const std::string& path) {
   // Binary OUTPUT4 starts with a Fortran record length (24) and holds NUL bytes.
   if (text.find('\0') != std::string::npos)
     throw InputError(path, 0, "file", "a formatted (ASCII) OP4 file (OUTPUT4 with ITAPE < 0); binary OP4 is not read",

@@ -29,6 +29,8 @@ struct Op4Matrix {
 /// symmetric form whose values are not symmetric (|A_ij - A_ji| > 1e-8 max|A|), an
 /// unsupported type or form, a binary file.
 std::vector<Op4Matrix> read_op4(const std::string& path);
+/// The same from the file's text (`path` names it in messages; the fuzz target's entry).
+std::vector<Op4Matrix> parse_op4(const std::string& text, const std::string& path);
 
 /// The real matrix called `name` (case-insensitive) from `path`; InputError naming the
 /// matrices present when it is absent, and one when it is complex.

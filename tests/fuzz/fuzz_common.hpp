@@ -1,0 +1,28 @@
+// What every fuzz target shares: an input may be refused (InputError, or AnalysisError for
+// a request beyond the memory cap) and nothing else; any other exception escapes to
+// libFuzzer and is a finding, like a crash or a sanitizer report. Memory is capped at
+// 512 MiB through FLEXSTAB_MEMORY_LIMIT (core/memory.hpp), so that a large but legal
+// request is refused as a user's would be, not reported as libFuzzer's out-of-memory.
+#pragma once
+#include <cstdlib>
+
+#include "flexstab/core/error.hpp"
+
+namespace flexstab::fuzz {
+
+inline void cap_memory() {
+  static const bool done = [] { return setenv("FLEXSTAB_MEMORY_LIMIT", "512M", 1) == 0; }();
+  (void)done;
+}
+
+template <class F>
+void refused_or_read(F&& read) {
+  cap_memory();
+  try {
+    read();
+  } catch (const InputError&) {
+  } catch (const AnalysisError&) {
+  }
+}
+
+}  // namespace flexstab::fuzz
