@@ -5,6 +5,7 @@
 // request is refused as a user's would be, not reported as libFuzzer's out-of-memory.
 #pragma once
 #include <cstdlib>
+#include <string>
 
 #include "flexstab/core/error.hpp"
 
@@ -15,13 +16,22 @@ inline void cap_memory() {
   (void)done;
 }
 
+// A refusal must be what the command line prints as its one line: a message, not empty,
+// with no line break. Anything else is a finding (trap: libFuzzer saves the input).
+inline void check_message(const char* what) {
+  const std::string m = what;
+  if (m.empty() || m.find('\n') != std::string::npos) __builtin_trap();
+}
+
 template <class F>
 void refused_or_read(F&& read) {
   cap_memory();
   try {
     read();
-  } catch (const InputError&) {
-  } catch (const AnalysisError&) {
+  } catch (const InputError& e) {
+    check_message(e.what());
+  } catch (const AnalysisError& e) {
+    check_message(e.what());
   }
 }
 
