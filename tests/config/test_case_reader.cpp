@@ -10,6 +10,7 @@
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
+#include "tests/support/op4_text.hpp"
 
 using namespace flexstab;
 namespace fs = std::filesystem;
@@ -380,26 +381,6 @@ TEST(CommandLine, NegativeOrNonFiniteMachIsRefusedNotReplacedByTheFilesMach) {
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }
 
-namespace {
-// Dense OUTPUT4 text of one real double matrix, 1P,3E23.16 (the format NASTRAN writes).
-std::string op4_matrix(const std::string& name, const Eigen::MatrixXd& A) {
-  std::string s;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%8d%8d%8d%8d%-8s", int(A.cols()), int(A.rows()), 2, 2, name.c_str());
-  s += std::string(buf) + "1P,3E23.16\n";
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    std::snprintf(buf, sizeof buf, "%8d%8d%8d\n", int(j + 1), 1, int(A.rows()));
-    s += buf;
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      std::snprintf(buf, sizeof buf, "%23.16E", A(i, j));
-      s += buf;
-      if (i % 3 == 2 || i + 1 == A.rows()) s += "\n";
-    }
-  }
-  std::snprintf(buf, sizeof buf, "%8d%8d%8d\n%23.16E\n", int(A.cols() + 1), 1, 1, 1.0);
-  return s + buf;
-}
-}  // namespace
 
 TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) {
   // Arrange: an OP4 file with the stiffness, the mass and a 4 x 4 node table (id, x, y, z)
@@ -408,8 +389,8 @@ TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) 
   fs::create_directories(dir);
   Eigen::MatrixXd nodes(4, 4);
   nodes << 11, 0, 0, 0, 12, 1, 0, 0, 13, 0, 1, 0, 14, 1, 1, 0;
-  std::ofstream(dir / "model.op4") << op4_matrix("KGG", 1e6 * Eigen::MatrixXd::Identity(24, 24))
-                                   << op4_matrix("MGG", 2.0 * Eigen::MatrixXd::Identity(24, 24)) << op4_matrix("NODES", nodes);
+  std::ofstream(dir / "model.op4") << support::op4_text("KGG", 1e6 * Eigen::MatrixXd::Identity(24, 24), 2)
+                                   << support::op4_text("MGG", 2.0 * Eigen::MatrixXd::Identity(24, 24), 2) << support::op4_text("NODES", nodes, 2);
   auto with = [&](const std::string& external) {
     return replace(kInline, "conditions:", "structure:\n  external: {format: op4, files: [" + (dir / "model.op4").string() +
                                                "], stiffness: KGG, mass: MGG" + external +

@@ -15,6 +15,7 @@
 #include "flexstab/core/error.hpp"
 #include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/structure/external_model.hpp"
+#include "tests/support/op4_text.hpp"
 #include "flexstab/structure/flexibility.hpp"
 #include "flexstab/structure/mass_properties.hpp"
 #include "flexstab/structure/normal_modes.hpp"
@@ -58,25 +59,6 @@ Eigen::MatrixXd node_table(const AssembledModel& a) {
   return t;
 }
 
-// Dense OUTPUT4 text, 1P,3E23.16 (17 significant digits: exact for doubles).
-std::string op4_text(const std::string& name, const Eigen::MatrixXd& A, int form) {
-  std::string s;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%8d%8d%8d%8d%-8s", int(A.cols()), int(A.rows()), form, 2, name.c_str());
-  s += std::string(buf) + "1P,3E23.16\n";
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    std::snprintf(buf, sizeof buf, "%8d%8d%8d\n", int(j + 1), 1, int(A.rows()));
-    s += buf;
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      std::snprintf(buf, sizeof buf, "%23.16E", A(i, j));
-      s += buf;
-      if (i % 3 == 2 || i + 1 == A.rows()) s += "\n";
-    }
-  }
-  std::snprintf(buf, sizeof buf, "%8d%8d%8d\n%23.16E\n", int(A.cols() + 1), 1, 1, 1.0);
-  return s + buf;
-}
-
 double max_rel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return ((a - b).cwiseAbs().array() / b.cwiseAbs().array()).maxCoeff();
 }
@@ -107,7 +89,7 @@ TEST(ExternalModel, CsvStiffnessAndMassGiveTheInternalFrequencies) {
 TEST(ExternalModel, Op4StiffnessAndMassGiveTheInternalFrequencies) {
   // Arrange: K and M in one OP4 file (K as form 6), nodes from CSV.
   const AssembledModel a = internal_model();
-  std::ofstream(tmp("km.op4")) << op4_text("KGG", a.K, 6) << op4_text("MGG", a.M, 6);
+  std::ofstream(tmp("km.op4")) << flexstab::support::op4_text("KGG", a.K, 6) << flexstab::support::op4_text("MGG", a.M, 6);
   write_csv(tmp("nodes_op4.csv"), node_table(a));
   ExternalOp4Files files;
   files.op4 = {tmp("km.op4")}, files.nodes_csv = tmp("nodes_op4.csv"), files.stiffness = "KGG", files.mass = "mgg";
