@@ -41,8 +41,18 @@ class Lines {
 };
 
 // n integers: blank-separated if the line splits into exactly n, else fixed I8 fields (the
-// layout OUTPUT4 writes; adjacent full-width fields run together).
+// layout OUTPUT4 writes; adjacent full-width fields run together). OUTPUT4 writes 32-bit
+// words, so a larger magnitude is refused here: the row, column and count arithmetic below
+// then cannot overflow a long long.
 std::vector<long long> integers(Lines& in, const std::string& line, int n, const std::string& what) {
+  constexpr long long kWordMax = 2147483647;
+  auto checked = [&](std::vector<long long> v) {
+    for (const long long x : v)
+      if (x > kWordMax || x < -kWordMax)
+        throw InputError(in.file(), in.number(), what, "integers within +-2147483647 (OUTPUT4 writes 32-bit words)",
+                         std::to_string(x));
+    return v;
+  };
   std::vector<long long> v;
   std::istringstream ss(line);
   std::string tok;
@@ -54,7 +64,7 @@ std::vector<long long> integers(Lines& in, const std::string& line, int n, const
       if (!x) break;
       v.push_back(*x);
     }
-    if (static_cast<int>(v.size()) == n) return v;
+    if (static_cast<int>(v.size()) == n) return checked(std::move(v));
   }
   v.clear();
   for (int k = 0; k < n; ++k) {
@@ -62,7 +72,7 @@ std::vector<long long> integers(Lines& in, const std::string& line, int n, const
     if (!x) throw InputError(in.file(), in.number(), what, std::to_string(n) + " integers (I8 fields)", "'" + trim(line) + "'");
     v.push_back(*x);
   }
-  return v;
+  return checked(std::move(v));
 }
 
 struct NumberFormat {
