@@ -9,7 +9,8 @@
 // allocated, so it includes the first touch of N^2 x 8 bytes (page faults and the kernel's
 // page zeroing; 2 GB at N = 16000). first_touch_seconds times that alone (a DistMatrix of
 // the same size built and dropped just before), so that assembly_kernels_over_factorization
-// shows the kernels' own share.
+// shows the kernels' own share. rate_over_steady: the low-frequency rate aerodynamics'
+// extra cost (aero/rate_influence.hpp) over the steady assembly, factorization and solve.
 #include <mpi.h>
 
 #include <cstdio>
@@ -17,6 +18,8 @@
 #include <string>
 
 #include "flexstab/aero/aic_system.hpp"
+#include "flexstab/aero/boundary_conditions.hpp"
+#include "flexstab/aero/rate_influence.hpp"
 #include "flexstab/parallel/blacs_grid.hpp"
 #include "flexstab/parallel/communicator.hpp"
 #include "flexstab/parallel/dist_matrix.hpp"
@@ -73,6 +76,27 @@ int main(int argc, char** argv) {
         std::printf("assembly_kernels_over_factorization_%s = %.4f\n", tag.c_str(),
                     (t.assembly - touch) / t.factorization);
         std::printf("one_condition_over_factorization_%s = %.5f\n", tag.c_str(), solve / t.factorization);
+        std::fflush(stdout);
+      }
+      // The low-frequency rate aerodynamics (aero/rate_influence.hpp) of the same system: its
+      // kernel work (first moments, wake) and its one extra solve, for the unit right-hand
+      // sides of a rigid airplane, against the steady assembly, factorization and solve of
+      // the same right-hand sides (issue 13's target: <= 0.3).
+      const Eigen::MatrixXd unit = aero::unit_right_hand_sides(ps, aero::Reference{6.0, 1.0, 6.0, {}}).columns;
+      world.barrier();
+      const double u0 = MPI_Wtime();
+      const Eigen::MatrixXd p0 = aic.solve(unit);
+      const double steady_solve = world.allreduce_max(MPI_Wtime() - u0);
+      aero::RateInfluenceOptions ro;
+      ro.comm = &world;
+      const aero::RateInfluence rate(ps, mach, [&aic](const Eigen::MatrixXd& b) { return aic.solve(b); }, ro);
+      const Eigen::MatrixXd r = rate.rate_pressures(unit, p0);
+      const auto& rt = rate.timings();
+      if (world.rank() == 0) {
+        const double steady = t.assembly + t.factorization + steady_solve;
+        std::printf("rate_kernel_seconds_%s = %.3f\n", tag.c_str(), rt.kernels);
+        std::printf("rate_solve_seconds_%s = %.3f\n", tag.c_str(), rt.solve);
+        std::printf("rate_over_steady_%s = %.4f\n", tag.c_str(), (rt.kernels + rt.solve) / steady);
         std::fflush(stdout);
       }
     }

@@ -98,6 +98,32 @@ TEST(StaticElastic, AtZeroDynamicPressureEqualsRigidAndDepartsLinearlyInQ) {
   EXPECT_NEAR(d1 / d2, 2.0, 2e-3);
 }
 
+// Table 4 of the elastic airplane: the rate pressures load the structure like any other
+// (quasi-static response, docs/theory.md "Static-elastic airplane"), so at q = 0 the rate
+// derivatives are the rigid ones (round-off), their elastic increment is linear in q as
+// q -> 0 (halving q halves it, to O(q / q_D)), and a stiffer structure (G / 1e4) at the same q
+// gives the rigid table to 1e-4 of its scale (the residual-elastic limit, here for
+// the quasi-static column).
+TEST(StaticElastic, RateDerivativesAreRigidAtZeroQAndDepartLinearly) {
+  const auto w = elastic_wing(4.0, 8, 8, 4);
+  const Eigen::MatrixXd G = structure::fixed_free_flexibility(w->assembled, w->root);
+  const double qD = analysis::divergence_pressure(*w->ops, G);
+  const auto rigid = *w->rigid->analyse({}).rate_derivatives;
+  const auto at0 = *analysis::StaticElastic(*w->ops, G, 0.0).analyse({}).rate_derivatives;
+  const double scale = rigid.value.cwiseAbs().maxCoeff();
+  EXPECT_LT((at0.value - rigid.value).cwiseAbs().maxCoeff(), 1e-13 * scale);
+  const auto small = *analysis::StaticElastic(*w->ops, G, 0.2 * qD).analyse({}).rate_derivatives;
+  const double d1 = small.get("CL", "alpha_dot") - rigid.get("CL", "alpha_dot");
+  EXPECT_GT(std::abs(d1), 1e-3 * std::abs(rigid.get("CL", "alpha_dot")));  // an elastic increment exists
+  const auto tiny = *analysis::StaticElastic(*w->ops, G, 2e-5 * qD).analyse({}).rate_derivatives;
+  const auto tinier = *analysis::StaticElastic(*w->ops, G, 1e-5 * qD).analyse({}).rate_derivatives;
+  const double t1 = tiny.get("CL", "alpha_dot") - rigid.get("CL", "alpha_dot");
+  const double t2 = tinier.get("CL", "alpha_dot") - rigid.get("CL", "alpha_dot");
+  EXPECT_NEAR(t1 / t2, 2.0, 2e-3);
+  const auto stiff = *analysis::StaticElastic(*w->ops, G / 1e4, 0.2 * qD).analyse({}).rate_derivatives;
+  EXPECT_LT((stiff.value - rigid.value).cwiseAbs().maxCoeff(), 1e-4 * scale);
+}
+
 TEST(StaticElastic, FreeFreeEqualsFixedFreeWhenTheRootCarriesAVeryLargeMass) {
   // Arrange: a root mass 1e6 times the wing's; the mean axes then sit at the root and the
   // inertia relief is carried there, which is the clamp of the fixed-free airplane.

@@ -60,6 +60,9 @@ struct AicOptions {
   const parallel::Communicator* comm = nullptr;
   int grid_rows = 0, grid_cols = 0;  ///< BLACS grid shape; 0 = nearly square over comm
   int block = 64;                    ///< block-cyclic block size (the assembly tile)
+  /// Also build the low-frequency rate aerodynamics of this Mach number with the steady
+  /// solutions (aero/rate_influence.hpp; analysis::RigidAerodynamics): Table 4 derivatives.
+  bool rates = true;
 };
 
 class AicSystem {

@@ -151,6 +151,12 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
     lo.Cm_q = d.get("Cm", "q");
     lo.CL_q = d.get("CL", "q");
     lo.CD_q = d.get("CD", "q");
+    // Table 4 (aero/rate_influence.hpp) where the model has it: the alpha-dot derivatives
+    // enter the longitudinal equations (Z_wdot, M_wdot; Etkin & Reid eq. 4.9,18).
+    if (r.stability.rate_derivatives) {
+      lo.CL_alphadot = r.stability.rate_derivatives->get("CL", "alpha_dot");
+      lo.Cm_alphadot = r.stability.rate_derivatives->get("Cm", "alpha_dot");
+    }
     dyn.longitudinal = lo;
     LateralDerivatives la;
     la.CY_beta = d.get("CY", "beta"), la.Cl_beta = d.get("Cl", "beta"), la.Cn_beta = d.get("Cn", "beta");
@@ -158,9 +164,14 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
     la.CY_r = d.get("CY", "r"), la.Cl_r = d.get("Cl", "r"), la.Cn_r = d.get("Cn", "r");
     dyn.lateral = la;
     r.dynamics = dynamic_stability(dyn);
-    r.notes.push_back("dynamics quasi-static: alpha-dot and the other unsteady rate derivatives (seed Table 4) "
-                      "need the low-frequency aerodynamics, not yet built; speed derivatives (C_L_u, C_D_u, "
-                      "C_m_u) are not computed and are taken as 0");
+    if (r.stability.rate_derivatives)
+      r.notes.push_back("dynamics with the alpha-dot derivatives of the low-frequency aerodynamics (Table 4); "
+                        "beta-dot and the acceleration derivatives are printed but not in the equations (Etkin & "
+                        "Reid's model); speed derivatives (C_L_u, C_D_u, C_m_u) are not computed yet and are taken "
+                        "as 0");
+    else
+      r.notes.push_back("dynamics quasi-static: this model was built without the rate aerodynamics (no Table 4); "
+                        "speed derivatives (C_L_u, C_D_u, C_m_u) are not computed yet and are taken as 0");
   }
   return r;
 }

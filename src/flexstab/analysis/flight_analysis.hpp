@@ -2,8 +2,9 @@
 // and 6: rigid, static-elastic free-free or static-elastic fixed-free): trim (option 1 when
 // asked, else the residuals of option 3), the derivatives at the trimmed state, the static
 // stability parameters and, with mass and inertias, the controls-fixed dynamic stability.
-// Rate derivatives with respect to alpha-dot (Table 4) need the unsteady aerodynamics,
-// which is not built yet: the dynamics are quasi-static and the result says so.
+// Where the model has rate aerodynamics (the rigid column, aero/rate_influence.hpp) the
+// alpha-dot derivatives of Table 4 enter the dynamics; elsewhere they are quasi-static and
+// the result says so.
 #pragma once
 #include <array>
 #include <functional>

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "flexstab/aero/induced_velocity.hpp"
+#include "flexstab/aero/rate_influence.hpp"
 #include <fmt/format.h>
 
 #include "flexstab/core/error.hpp"
@@ -32,7 +33,19 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
                                      double mach, double cdp, const aero::AicOptions& opt,
                                      const aero::AeroCorrections& corrections, aero::ForceModel forces)
     : CoefficientModel(ps, ref, mach, cdp), aic_(ps, mach, opt), solver_(aic_, ps, corrections) {
-  Eigen::MatrixXd u = solver_.solve(aero::unit_right_hand_sides(ps, ref).columns);
+  const Eigen::MatrixXd rhs = aero::unit_right_hand_sides(ps, ref).columns;
+  Eigen::MatrixXd u = solver_.solve(rhs);
+  Eigen::MatrixXd rate;
+  if (opt.rates) {
+    // The rate pressures of the same right-hand sides with the same (corrected) system,
+    // before the pressure increments (data, not solutions of the system).
+    aero::RateInfluenceOptions ro;
+    ro.comm = &aic_.communicator();
+    const aero::RateInfluence ri(ps, mach, [this](const Eigen::MatrixXd& b) { return solver_.solve(b); }, ro);
+    rate = ri.rate_pressures(rhs, u);
+    rate_seconds_[0] = ri.timings().kernels;
+    rate_seconds_[1] = ri.timings().solve;
+  }
   if (corrections.pressure_increment.size()) {
     if (corrections.pressure_increment.size() != u.rows())
       throw InputError("corrections", 0, "pressure increments", std::to_string(u.rows()) + " values (one per panel)",
@@ -48,6 +61,7 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
     unit.velocity = induced_velocity(u);
   }
   unit.dcp = std::move(u);
+  unit.rate = std::move(rate);
   set_unit_solutions(std::move(unit));
 }
 
@@ -80,6 +94,8 @@ CoefficientModel CoefficientModel::moved(const Eigen::Vector3d& point) const {
       u.dcp.col(aero::UnitRhs::rotation + k) -= v(j) * unit_.dcp.col(aero::UnitRhs::wind + j);
       if (u.velocity.size())
         u.velocity.col(aero::UnitRhs::rotation + k) -= v(j) * unit_.velocity.col(aero::UnitRhs::wind + j);
+      // The rate operator is linear in (rhs, solution), which move together.
+      if (u.rate.size()) u.rate.col(aero::UnitRhs::rotation + k) -= v(j) * unit_.rate.col(aero::UnitRhs::wind + j);
     }
   }
   CoefficientModel m(ps_, ref, mach_, cdp_, std::move(u));
@@ -114,6 +130,15 @@ void CoefficientModel::set_unit_solutions(UnitSolutions unit) {
     throw AnalysisError("lifting-pressure solution has non-finite values at Mach " + std::to_string(mach_));
   profile_ = profile_drag_strips(ps_, ref_, u);
   const aero::ForceMaps maps = aero::build_force_maps(ps_, ref_);
+  rf_.resize(0, 0), rm_.resize(0, 0);
+  if (unit_.rate.size()) {
+    if (unit_.rate.rows() != u.rows() || unit_.rate.cols() != u.cols())
+      throw std::logic_error("rate pressures do not match the unit solutions");
+    if (!unit_.rate.allFinite())
+      throw AnalysisError("rate lifting pressures have non-finite values at Mach " + std::to_string(mach_));
+    rf_ = maps.force * unit_.rate;
+    rm_ = maps.moment * unit_.rate;
+  }
   const Eigen::MatrixXd g = maps.circulation * u;
   h_ = g.transpose() * maps.trefftz * g;
   if (unit_.forces == aero::ForceModel::linear) {
@@ -285,10 +310,43 @@ StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
           "with --error-estimate",
           cdi, cdff, 100.0 * (cdi - cdff) / cdff));
   }
+  if (rf_.size()) r.rate_derivatives = rate_derivatives(fc);
   const double cla = r.derivatives.get("CL", "alpha"), cma = r.derivatives.get("Cm", "alpha");
   const double scale = r.derivatives.value.cwiseAbs().maxCoeff();
   if (std::abs(cla) > 1e-12 * std::max(scale, 1.0)) r.x_np = ref_.point.x() - ref_.cref * cma / cla;
   return r;
+}
+
+DerivativeTable CoefficientModel::rate_derivatives(const FlightCondition& fc) const {
+  if (!rf_.size()) throw std::logic_error("rate_derivatives: the model has no rate aerodynamics");
+  const auto s = state_of(fc, control_count());
+  DerivativeTable t;
+  t.inputs = {"alpha_dot", "beta_dot", "p_dot", "q_dot", "r_dot"};
+  for (const auto& name : ps_.control_names) t.inputs.push_back(name + "_dot");
+  t.value.resize(6, static_cast<Eigen::Index>(s.size()));
+  // d(dCp)/d(s-hat-dot) = rate * (dc/ds) * (2 / l_s): s-hat-dot = (ds/dt) l_s / (2V) and the
+  // rate pressures are per unit (dc/dt) L / V (UnitSolutions::rate). dc/ds by complex step.
+  constexpr double h = 1e-30;
+  using C = std::complex<double>;
+  const double ca = std::cos(fc.alpha), sa = std::sin(fc.alpha);
+  for (std::size_t v = 0; v < s.size(); ++v) {
+    std::vector<C> sc(s.begin(), s.end());
+    sc[v] += C(0.0, h);
+    const Eigen::VectorXcd c = combination(sc.data());
+    const double len = (v == 1 || v == 2 || v == 4) ? ref_.bref : ref_.cref;
+    const Eigen::VectorXd dc = c.imag() / h * (2.0 / len);
+    const Eigen::Vector3d cf = rf_ * dc, cm = rm_ * dc;
+    // Stability axes at alpha, as evaluate(): drag along the x stability axis.
+    const double clb = -cm(0) / ref_.bref, cmb = cm(1) / ref_.cref, cnb = -cm(2) / ref_.bref;
+    const Eigen::Index col = static_cast<Eigen::Index>(v);
+    t.value(0, col) = -cf(0) * sa + cf(2) * ca;
+    t.value(1, col) = cf(0) * ca + cf(2) * sa;
+    t.value(2, col) = cf(1);
+    t.value(3, col) = clb * ca + cnb * sa;
+    t.value(4, col) = cmb;
+    t.value(5, col) = cnb * ca - clb * sa;
+  }
+  return t;
 }
 
 }  // namespace flexstab::analysis

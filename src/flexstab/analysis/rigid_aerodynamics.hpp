@@ -58,6 +58,13 @@ struct StabilityResult {
   /// Trefftz-plane induced drag of the same pressures (subsonic only), beside the force
   /// model's CDi: the far-field check of the near-field drag.
   std::optional<double> CDi_trefftz;
+  /// Seed Table 4: derivatives with respect to the rates of change of the state, inputs
+  /// alpha_dot beta_dot p_dot q_dot r_dot then <control>_dot, each non-dimensional with its
+  /// state's own length over 2V (alpha-dot c/2V; beta-dot b/2V; p-dot b^2/4V^2, q-dot
+  /// c^2/4V^2, r-dot b^2/4V^2; control rates c/2V), stability axes at the condition, forces
+  /// by pressure integration of the rate pressures (no edge suction: linear forces).
+  /// Absent when the model has no rate aerodynamics.
+  std::optional<DerivativeTable> rate_derivatives;
   /// Where the result is less trustworthy than usual, said in a sentence each (reports
   /// print them): the near-field drag of the vortex forces more than 5% from the Trefftz
   /// plane (edge suction under-resolved).
@@ -87,6 +94,10 @@ struct UnitSolutions {
   /// A last column that is not driven by the state but always present (weight 1): the
   /// reference part of an elastic airplane linearized about a state (analysis::StaticElastic).
   bool offset = false;
+  /// Low-frequency rate pressures (aero/rate_influence.hpp): n x k, column j the lifting
+  /// pressure per unit (d c_j / dt) L / V, L the geometry's length unit. Empty: the model has
+  /// no rate aerodynamics (no Table 4 derivatives).
+  Eigen::MatrixXd rate;
 };
 
 /// Coefficients and derivatives of a linear pressure model: dCp = U c(state), U the
@@ -105,6 +116,10 @@ class CoefficientModel {
   Coefficients coefficients(const FlightCondition& fc) const;
   Eigen::VectorXd pressures(const FlightCondition& fc) const;  ///< dCp on every panel
   StabilityResult analyse(const FlightCondition& fc) const;
+  /// Table 4 (StabilityResult::rate_derivatives) at a condition; std::logic_error when the
+  /// model has no rate aerodynamics (has_rates()).
+  DerivativeTable rate_derivatives(const FlightCondition& fc) const;
+  bool has_rates() const { return rf_.size() > 0; }
   /// The combination c(state) of the unit solutions for a condition (dCp = U c).
   Eigen::VectorXd combination(const FlightCondition& fc) const;
 
@@ -145,6 +160,8 @@ class CoefficientModel {
   Eigen::MatrixXd h_;
   // Vortex forces: the quadratic forms.
   aero::QuadraticForces q_;
+  // Rate pressures' force and moment maps (3 x k each; empty without rate aerodynamics).
+  Eigen::MatrixXd rf_, rm_;
   // Profile drag of the strips with a CDCL polar (both force models).
   ProfileDragStrips profile_;
   CoefficientIncrements increments_;
@@ -170,8 +187,12 @@ class RigidAerodynamics : public CoefficientModel {
   /// model built on these solutions needs for vortex forces (StaticElastic's elastic
   /// pressures). Shared among the AIC's ranks.
   Eigen::MatrixXd induced_velocity(const Eigen::MatrixXd& dcp) const;
+  /// Seconds spent on the rate aerodynamics (kernels, solve; 0 when not built).
+  double rate_kernel_seconds() const { return rate_seconds_[0]; }
+  double rate_solve_seconds() const { return rate_seconds_[1]; }
 
  private:
+  double rate_seconds_[2] = {0, 0};
   aero::AicSystem aic_;
   aero::CorrectedSolver solver_;
   std::shared_ptr<const aero::VortexElements> elements_;  ///< vortex forces: the force points

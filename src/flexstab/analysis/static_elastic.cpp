@@ -16,6 +16,7 @@ AeroelasticOperators::AeroelasticOperators(const RigidAerodynamics& r, const str
   if (!W.allFinite()) throw AnalysisError("elastic-incidence solution has non-finite values");
   Q = L * W;
   P = L * r.unit_dcp();
+  if (r.unit_solutions().rate.size()) Pr = L * r.unit_solutions().rate;
   if (aero::is_vortex(r.force_model())) {
     VW = r.induced_velocity(W);
     const Eigen::Index n = static_cast<Eigen::Index>(r.panels().size());
@@ -63,6 +64,9 @@ StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::Matri
     if (!unit_deflection_.allFinite()) throw AnalysisError("static-elastic solution has non-finite values");
     UnitSolutions u = rigid;
     u.dcp += ops.W * unit_deflection_;
+    // Rate pressures load the structure too: the quasi-static elastic response to them
+    // (the static-elastic Table 4 columns).
+    if (ops.Pr.size()) u.rate += ops.W * lu.solve(q * G * ops.Pr);
     set_unit_solutions(std::move(u));
     set_increments(ops.rigid.increments());
     return;
@@ -108,6 +112,12 @@ StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::Matri
   u.dcp << rigid.dcp + ops.W * X, ops.W * d0;
   u.velocity.resize(vel.rows(), k + 1);
   u.velocity << rigid.velocity + ops.VW * X, ops.VW * d0;
+  // Rate pressures: their pressure loads (not vortex forces, as their forces are taken) on
+  // the structure linearized at the reference; no rate part in the offset column.
+  if (ops.Pr.size()) {
+    u.rate.resize(dcp.rows(), k + 1);
+    u.rate << rigid.rate + ops.W * lu.solve(q * G * ops.Pr), Eigen::VectorXd::Zero(dcp.rows());
+  }
   set_unit_solutions(std::move(u));
   set_increments(ops.rigid.increments());
 }

@@ -37,6 +37,9 @@ struct AeroelasticOperators {
   Eigen::MatrixXd W;  ///< panels x dofs: dCp per unit structural DOF
   Eigen::MatrixXd Q;  ///< dofs x dofs: nodal loads per unit q and unit DOF (L W)
   Eigen::MatrixXd P;  ///< dofs x unit columns: nodal loads per unit q of each rigid unit solution
+  /// dofs x unit columns: nodal loads per unit q of each rigid rate solution (UnitSolutions::
+  /// rate; pressure loads); empty when the rigid model has no rate aerodynamics.
+  Eigen::MatrixXd Pr;
   Eigen::MatrixXd VW; ///< vortex forces: induced velocity at the force points per unit DOF (3 P x dofs)
   /// Vortex forces: nodal loads (N, N m) per unit q of a force coefficient (per Sref) acting
   /// at each panel's centroid, dofs x 3 n (the transpose of the spline's translation map).

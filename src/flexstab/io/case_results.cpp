@@ -71,6 +71,16 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
       d.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
       d.write_strings("inputs", r.stability.derivatives.inputs);
       d.attribute("units", "per radian; rates p b/2V, q c/2V, r b/2V; stability axes");
+      if (r.stability.rate_derivatives) {
+        // Seed Table 4 (aero/rate_influence.hpp).
+        auto rd = g.group("rate_derivatives");
+        rd.write("value", r.stability.rate_derivatives->value);
+        rd.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
+        rd.write_strings("inputs", r.stability.rate_derivatives->inputs);
+        rd.attribute("units",
+                     "per alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate "
+                     "c/2V; stability axes; pressure forces");
+      }
       if (!r.columns.empty()) {
         auto sd = g.group("sdss");
         for (const auto& col : r.columns) {
@@ -89,6 +99,7 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
           if (col.statics.maneuver_margin) cg.attribute("maneuver_margin", *col.statics.maneuver_margin);
           if (col.statics.elevator_per_g) cg.attribute("elevator_per_g_deg", *col.statics.elevator_per_g * deg);
           cg.write("derivatives", col.stability.derivatives.value);
+          if (col.stability.rate_derivatives) cg.write("rate_derivatives", col.stability.rate_derivatives->value);
           cg.write("dcp", std::vector<double>(col.dcp.data(), col.dcp.data() + col.dcp.size()));
           if (col.dynamics) {
             std::vector<double> re, im;

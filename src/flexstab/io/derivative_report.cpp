@@ -50,6 +50,18 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
       const std::string key = std::string(analysis::DerivativeTable::outputs[o]) + "_" + in;
       j[key] = finite(d.value(o, static_cast<Eigen::Index>(k)), key);
     }
+  // Seed Table 4 (low-frequency aerodynamics); keys OUT_alpha_dot, ... (units in "rate_units").
+  if (r.rate_derivatives) {
+    const auto& t = *r.rate_derivatives;
+    for (int o = 0; o < 6; ++o)
+      for (std::size_t k = 0; k < t.inputs.size(); ++k) {
+        const std::string key = std::string(analysis::DerivativeTable::outputs[o]) + "_" + t.inputs[k];
+        j[key] = finite(t.value(o, static_cast<Eigen::Index>(k)), key);
+      }
+    j["rate_units"] =
+        "per alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V; "
+        "pressure forces";
+  }
   // No lift due to alpha: the neutral point does not exist; say so rather than print a number.
   j["x_np"] = r.x_np ? nlohmann::json(finite(*r.x_np, "x_np")) : nlohmann::json(nullptr);
   j["controls"] = aero.panels().control_names;
@@ -93,6 +105,21 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
     s += fmt::format("  {:>8}", analysis::DerivativeTable::outputs[o]);
     for (Eigen::Index k = 0; k < d.value.cols(); ++k) s += fmt::format(" {:11.6f}", finite(d.value(o, k), "derivative"));
     s += "\n";
+  }
+  if (r.rate_derivatives) {
+    const auto& t = *r.rate_derivatives;
+    s += "\n  Rate derivatives (seed Table 4), stability axes: per alpha-dot c/2V, beta-dot b/2V,\n"
+         "  p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V (low-frequency aerodynamics,\n"
+         "  first order in frequency; forces by pressure integration)\n";
+    s += fmt::format("  {:>8}", "");
+    for (const auto& in : t.inputs) s += fmt::format(" {:>11}", in.size() > 11 ? in.substr(0, 11) : in);
+    s += "\n";
+    for (int o = 0; o < 6; ++o) {
+      s += fmt::format("  {:>8}", analysis::DerivativeTable::outputs[o]);
+      for (Eigen::Index k = 0; k < t.value.cols(); ++k)
+        s += fmt::format(" {:11.6f}", finite(t.value(o, k), "rate derivative"));
+      s += "\n";
+    }
   }
   if (r.x_np)
     s += fmt::format("\n  Neutral point x_np = {:.6f}   static margin (x_np - Xref)/Cref = {:.6f}\n", *r.x_np,

@@ -154,6 +154,24 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
         });
       }
   }
+  // Table 4: derivatives with respect to the rates of change of the state (low-frequency
+  // aerodynamics, aero/rate_influence.hpp); "-" where a column has none.
+  const analysis::DerivativeTable* r0 = nullptr;
+  for (const auto& c : cols)
+    if (c.stability.rate_derivatives && !r0) r0 = &*c.stability.rate_derivatives;
+  if (r0) {
+    s += "\n  RATE DERIVATIVES, seed Table 4 (stability axes; per alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2,\n"
+         "  q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V; low-frequency aerodynamics, pressure forces)\n" +
+         head + "\n";
+    for (std::size_t in = 0; in < r0->inputs.size(); ++in)
+      for (int o = 0; o < 6; ++o) {
+        const std::string label = fmt::format("{}_{}", analysis::DerivativeTable::outputs[o], r0->inputs[in]);
+        row(label.size() > 24 ? label.substr(0, 24) : label, [&](const analysis::ColumnResult& c) {
+          if (!c.stability.rate_derivatives) return cell(std::nullopt, "");
+          return cell(c.stability.rate_derivatives->value(o, static_cast<Eigen::Index>(in)), label);
+        });
+      }
+  }
   // Table 8: roots and mode characteristics.
   bool any = false;
   for (const auto& c : cols) any = any || c.dynamics.has_value();
@@ -200,7 +218,9 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
   j["dynamic_pressure_Pa"] = h.dynamic_pressure;
   j["moment_reference"] = h.moment_reference;
   j["controls"] = h.controls;
-  j["units"] = "SI; angles rad; derivatives per rad, stability axes; rates p b/2V, q c/2V, r b/2V";
+  j["units"] =
+      "SI; angles rad; derivatives per rad, stability axes; rates p b/2V, q c/2V, r b/2V; rate derivatives per "
+      "alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V";
   if (el) {
     auto inf_or = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     j["elastic"] = {{"divergence_free_free_Pa", inf_or(el->divergence_free_free)},
@@ -241,6 +261,17 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
         d[std::string(analysis::DerivativeTable::outputs[o]) + "_" + t.inputs[in]] =
             finite(t.value(o, static_cast<Eigen::Index>(in)), "derivative");
     k["derivatives"] = d;
+    if (c.stability.rate_derivatives) {
+      nlohmann::json rd;
+      const auto& rt = *c.stability.rate_derivatives;
+      for (int o = 0; o < 6; ++o)
+        for (std::size_t in = 0; in < rt.inputs.size(); ++in)
+          rd[std::string(analysis::DerivativeTable::outputs[o]) + "_" + rt.inputs[in]] =
+              finite(rt.value(o, static_cast<Eigen::Index>(in)), "rate derivative");
+      k["rate_derivatives"] = rd;
+    } else {
+      k["rate_derivatives"] = nullptr;
+    }
     const auto& st = c.statics;
     k["static_stability"] = {{"neutral_point", opt(st.neutral_point, "x_np")},
                              {"static_margin", opt(st.static_margin, "static margin")},
