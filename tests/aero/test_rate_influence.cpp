@@ -7,11 +7,15 @@
 //  - slender-wing theory (same sheet, item 3) as the aspect ratio of a delta goes to 0;
 //  - an identity of the kernels: a semi-infinite load from x1 minus one from x2 is the
 //    finite panel [x1, x2];
-//  - convergence with chordwise paneling and with the first moment's sub-panels.
+//  - convergence with chordwise paneling and with the first moment's sub-panels;
+//  - at M = 0, a time-marching vortex-ring lattice (tests/reference/uvlm_ramp.py).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+
+#include <nlohmann/json.hpp>
 
 #include "flexstab/aero/boundary_conditions.hpp"
 #include "flexstab/aero/rate_influence.hpp"
@@ -254,3 +258,33 @@ TEST(RateInfluence, FirstMomentConvergesWithSubpanels) {
   EXPECT_LT((r8 - r64).norm(), 5e-3 * r64.norm());
 }
 
+// Independent check at M = 0 (source: tests/reference/uvlm_ramp.py, a time-marching vortex-
+// ring lattice written apart from flexstab, run once with the command in its header; its
+// output tests/data/aero/uvlm_ramp.json is recorded, not rerun here). A = 4 rectangular
+// wing, 16 strips, incidence ramp from rest; the lattice's C_L_alphadot parts extrapolated
+// to t -> inf, dt -> 0 and nchord -> inf: the dGamma/dt (apparent-mass) part and the shed-
+// wake deficit. Ours, 16 x 16: the (U3) part within 3% and the wake (U4) part within 6%
+// (the lattice converges like dx^0.4 there, its extrapolation is the larger uncertainty);
+// their sum, a difference of two numbers near 6, within 0.35.
+TEST(RateInfluence, ZeroMachAlphaDotMatchesATimeMarchingVortexLattice) {
+  std::ifstream in(std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/aero/uvlm_ramp.json");
+  ASSERT_TRUE(in) << "tests/data/aero/uvlm_ramp.json";
+  const auto ref = nlohmann::json::parse(in);
+  const auto m = model(support::rectangular_wing(4.0, 16, 8), 0.0);
+  const auto r = rate_of(*m);
+  const Eigen::MatrixXd p0 = m->aero->unit_dcp().col(kAlpha);
+  const Eigen::MatrixXd total = r.rate_pressures(m->rhs.columns.col(kAlpha), p0);
+  const Eigen::MatrixXd wake = m->aero->solve(-r.wake_normalwash(r.wake_load(p0)));
+  const auto lift = [&](const Eigen::MatrixXd& dcp) {  // per alpha-dot c/2V, on S = 4
+    double l = 0;
+    for (std::size_t p = 0; p < m->panels.size(); ++p) l += 2.0 * dcp(static_cast<Eigen::Index>(p), 0) * m->panels.area[p];
+    return l / 4.0;
+  };
+  const double w = lift(wake), a = lift(total) - w;
+  const double w_ref = ref["wake_limit"], a_ref = ref["apparent_limit"];
+  EXPECT_NEAR(a, a_ref, 0.03 * std::abs(a_ref));
+  EXPECT_NEAR(w, w_ref, 0.06 * std::abs(w_ref));
+  EXPECT_NEAR(a + w, a_ref + w_ref, 0.35);
+  RecordProperty("apparent", std::to_string(a) + " lattice " + std::to_string(a_ref));
+  RecordProperty("wake", std::to_string(w) + " lattice " + std::to_string(w_ref));
+}
