@@ -117,3 +117,39 @@ TEST(RigidAerodynamics, TailAlphaDotLiftFollowsTheDownwashLagEstimate) {
   }
   EXPECT_GT(ours[1], ours[0]);
 }
+
+// The speed derivatives (StabilityResult::speed_derivatives, M dC/dM through the exact
+// tangent of the unit solutions, aero/mach_derivative.hpp) against central differences of
+// full solutions at M +- 1e-4 (new panels' AIC factored at each Mach number): within 1e-6 of
+// the largest subsonic, 1e-4 supersonic, where Mach-cone membership makes the coefficients
+// only piecewise smooth in M (the tolerances). Both force models, at lift, sideslip
+// and roll rate (every coefficient non-zero).
+TEST(RigidAerodynamics, SpeedDerivativesMatchCentralDifferencesOfFullSolutions) {
+  analysis::FlightCondition fc;
+  fc.alpha = 0.08, fc.beta = 0.03, fc.phat = 0.02, fc.qhat = 0.01;
+  for (const double mach : {0.6, 2.0})
+    for (const auto forces : {aero::ForceModel::vortex, aero::ForceModel::linear}) {
+      const auto g = wing_tail(4.0, true, true);
+      geometry::PanelingOptions popt;
+      popt.cp_chord_fraction = config::default_cp_fraction(mach);
+      const auto ps = geometry::build_panels(g, popt);
+      const auto ref = config::reference_of(g);
+      const auto at = [&](double m) {
+        return analysis::RigidAerodynamics(ps, ref, m, 0.0, {}, {}, forces).coefficients(fc);
+      };
+      const auto ours = analysis::RigidAerodynamics(ps, ref, mach, 0.0, {}, {}, forces).analyse(fc).speed_derivatives;
+      ASSERT_TRUE(ours);
+      const double dm = 1e-4;
+      const auto p = at(mach + dm), m = at(mach - dm);
+      const double f = mach / (2.0 * dm);
+      const double fd[6] = {f * (p.CL - m.CL), f * (p.CD - m.CD), f * (p.CY - m.CY),
+                            f * (p.Cl - m.Cl), f * (p.Cm - m.Cm), f * (p.Cn - m.Cn)};
+      double scale = 0;
+      for (double v : fd) scale = std::max(scale, std::abs(v));
+      const double tol = (mach < 1.0 ? 1e-6 : 1e-4) * scale;
+      for (int o = 0; o < 6; ++o)
+        EXPECT_NEAR(ours->value(o, 0), fd[o], tol)
+            << analysis::DerivativeTable::outputs[o] << "_u at M " << mach << ", forces " << aero::to_string(forces);
+      EXPECT_GT(scale, 1e-3) << "the speed derivatives are not all ~0 at M " << mach;
+    }
+}

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/memory.hpp"
 #include "kernels/panel_influence.hpp"
 
 namespace flexstab::aero {
@@ -78,6 +79,14 @@ RateInfluence::RateInfluence(const geometry::PanelSet& ps, double mach, Solver s
     if (st.panel_count > 0 && !ps.surfaces[static_cast<std::size_t>(st.surface)].nowake)
       wake_strip_.push_back(static_cast<int>(s));
   }
+  // The wake influence is held whole on every rank (n x wake strips) with its sub-panel
+  // geometry (8 doubles per sub-panel): refused before allocation when it cannot fit.
+  core::require_memory(
+      "rate aerodynamics at Mach " + std::to_string(mach) + " (" + std::to_string(n) + " panels x " +
+          std::to_string(wake_strip_.size()) + " wake strips, " + std::to_string(opt_.subpanels) + " sub-panels each)",
+      core::bytes_of(8.0 * static_cast<double>(n) *
+                     (2.0 * static_cast<double>(wake_strip_.size()) + 9.0 * static_cast<double>(opt_.subpanels))),
+      "a coarser paneling, or solution.rate_aerodynamics: false in the case file");
   const auto [i0, i1] = my_rows(n, opt_.comm);
   const kernels::Points pts = ps.control_points();
   const kernels::Normals nrm{n, ps.nx.data(), ps.ny.data(), ps.nz.data()};

@@ -157,6 +157,12 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
       lo.CL_alphadot = r.stability.rate_derivatives->get("CL", "alpha_dot");
       lo.Cm_alphadot = r.stability.rate_derivatives->get("Cm", "alpha_dot");
     }
+    // Speed derivatives per u/U0 (M dC/dM; Etkin & Reid's C_X_u, eq. 4.9,18), where known.
+    if (r.stability.speed_derivatives) {
+      lo.CL_u = r.stability.speed_derivatives->get("CL", "u");
+      lo.CD_u = r.stability.speed_derivatives->get("CD", "u");
+      lo.Cm_u = r.stability.speed_derivatives->get("Cm", "u");
+    }
     dyn.longitudinal = lo;
     LateralDerivatives la;
     la.CY_beta = d.get("CY", "beta"), la.Cl_beta = d.get("Cl", "beta"), la.Cn_beta = d.get("Cn", "beta");
@@ -165,10 +171,13 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
     dyn.lateral = la;
     r.dynamics = dynamic_stability(dyn);
     if (r.stability.rate_derivatives)
-      r.notes.push_back("dynamics with the alpha-dot derivatives of the low-frequency aerodynamics (Table 4); "
-                        "beta-dot and the acceleration derivatives are printed but not in the equations (Etkin & "
-                        "Reid's model); speed derivatives (C_L_u, C_D_u, C_m_u) are not computed yet and are taken "
-                        "as 0");
+      r.notes.push_back(std::string("dynamics with the alpha-dot derivatives of the low-frequency aerodynamics "
+                                    "(Table 4); beta-dot and the acceleration derivatives are printed but not in the "
+                                    "equations (Etkin & Reid's model); ") +
+                        (r.stability.speed_derivatives
+                             ? "speed derivatives C_L_u, C_D_u, C_m_u = M dC/dM (compressibility)"
+                             : "speed derivatives (C_L_u, C_D_u, C_m_u) of the elastic airplane are not computed yet "
+                               "and are taken as 0"));
     else
       r.notes.push_back("dynamics quasi-static: this model was built without the rate aerodynamics (no Table 4); "
                         "speed derivatives (C_L_u, C_D_u, C_m_u) are not computed yet and are taken as 0");

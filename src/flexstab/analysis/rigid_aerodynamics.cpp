@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "flexstab/aero/induced_velocity.hpp"
+#include "flexstab/aero/mach_derivative.hpp"
 #include "flexstab/aero/rate_influence.hpp"
 #include <fmt/format.h>
 
@@ -46,6 +47,12 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
     rate_seconds_[0] = ri.timings().kernels;
     rate_seconds_[1] = ri.timings().solve;
   }
+  // The unit solutions' Mach tangent (speed derivatives, below), of the solutions alone
+  // (the pressure increments are data, constant in M).
+  const double h = opt.rates ? aero::mach_step(mach) : 0.0;
+  const Eigen::MatrixXd du =
+      h > 0.0 ? Eigen::MatrixXd(-solver_.solve(aero::aic_mach_derivative_times(ps, mach, u, &aic_.communicator())))
+              : Eigen::MatrixXd();
   if (corrections.pressure_increment.size()) {
     if (corrections.pressure_increment.size() != u.rows())
       throw InputError("corrections", 0, "pressure increments", std::to_string(u.rows()) + " values (one per panel)",
@@ -60,9 +67,37 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
     unit.elements = elements_;
     unit.velocity = induced_velocity(u);
   }
+  if (opt.rates) {
+    // Speed derivatives: the airplane at M +- h with the exact tangent of the unit solutions,
+    // dU/dM = -A^-1 (dA/dM) U (aero/mach_derivative.hpp), one more solve; the force points'
+    // velocities and the vortex elements (whose mean-normalwash terms depend on beta) at
+    // M +- h. Central in M, so O(h^2).
+    if (h > 0.0) {
+      std::shared_ptr<const CoefficientModel> speed[2];
+      for (int s = 0; s < 2; ++s) {
+        const double m = s == 0 ? mach + h : mach - h;
+        UnitSolutions v;
+        v.forces = forces;
+        v.dcp = u + (s == 0 ? h : -h) * du;
+        if (aero::is_vortex(forces)) {
+          v.elements = std::make_shared<const aero::VortexElements>(aero::vortex_elements(ps, m, &aic_.communicator()));
+          const aero::FieldPoints pts{v.elements->px, v.elements->py, v.elements->pz, v.elements->mirror};
+          v.velocity = aero::induced_velocity(ps, pts, m, v.dcp, &aic_.communicator());
+        }
+        speed[s] = std::make_shared<const CoefficientModel>(ps, ref, m, cdp, std::move(v));
+      }
+      set_speed_models(speed[0], speed[1]);
+    }
+  }
   unit.dcp = std::move(u);
   unit.rate = std::move(rate);
   set_unit_solutions(std::move(unit));
+}
+
+void CoefficientModel::set_speed_models(std::shared_ptr<const CoefficientModel> plus,
+                                        std::shared_ptr<const CoefficientModel> minus) {
+  if (!plus != !minus) throw std::logic_error("set_speed_models: both models or neither");
+  speed_plus_ = std::move(plus), speed_minus_ = std::move(minus);
 }
 
 Eigen::MatrixXd RigidAerodynamics::induced_velocity(const Eigen::MatrixXd& dcp) const {
@@ -100,6 +135,9 @@ CoefficientModel CoefficientModel::moved(const Eigen::Vector3d& point) const {
   }
   CoefficientModel m(ps_, ref, mach_, cdp_, std::move(u));
   m.set_increments(increments_);
+  if (speed_plus_)
+    m.set_speed_models(std::make_shared<const CoefficientModel>(speed_plus_->moved(point)),
+                       std::make_shared<const CoefficientModel>(speed_minus_->moved(point)));
   return m;
 }
 
@@ -311,6 +349,18 @@ StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
           cdi, cdff, 100.0 * (cdi - cdff) / cdff));
   }
   if (rf_.size()) r.rate_derivatives = rate_derivatives(fc);
+  if (speed_plus_) {
+    // M dC/dM by the central difference of the two neighbouring airplanes (see the
+    // constructor); increments are the same in both and cancel.
+    const Coefficients p = speed_plus_->coefficients(fc), m = speed_minus_->coefficients(fc);
+    const double f = mach_ / (speed_plus_->mach() - speed_minus_->mach());
+    DerivativeTable t;
+    t.inputs = {"u"};
+    t.value.resize(6, 1);
+    t.value << f * (p.CL - m.CL), f * (p.CD - m.CD), f * (p.CY - m.CY), f * (p.Cl - m.Cl), f * (p.Cm - m.Cm),
+        f * (p.Cn - m.Cn);
+    r.speed_derivatives = t;
+  }
   const double cla = r.derivatives.get("CL", "alpha"), cma = r.derivatives.get("Cm", "alpha");
   const double scale = r.derivatives.value.cwiseAbs().maxCoeff();
   if (std::abs(cla) > 1e-12 * std::max(scale, 1.0)) r.x_np = ref_.point.x() - ref_.cref * cma / cla;

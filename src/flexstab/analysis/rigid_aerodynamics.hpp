@@ -65,6 +65,11 @@ struct StabilityResult {
   /// by pressure integration of the rate pressures (no edge suction: linear forces).
   /// Absent when the model has no rate aerodynamics.
   std::optional<DerivativeTable> rate_derivatives;
+  /// Seed Table 4's speed derivatives, input "u": C_X_u = M dC_X/dM at the condition's
+  /// attitude, rates and controls (per u/U0: the compressibility part; the elastic airplane's
+  /// dynamic-pressure part is not in it). Absent when the model has no speed models
+  /// (RigidAerodynamics builds them with the rate aerodynamics; static-elastic: not yet).
+  std::optional<DerivativeTable> speed_derivatives;
   /// Where the result is less trustworthy than usual, said in a sentence each (reports
   /// print them): the near-field drag of the vortex forces more than 5% from the Trefftz
   /// plane (edge suction under-resolved).
@@ -120,6 +125,9 @@ class CoefficientModel {
   /// model has no rate aerodynamics (has_rates()).
   DerivativeTable rate_derivatives(const FlightCondition& fc) const;
   bool has_rates() const { return rf_.size() > 0; }
+  /// The same airplane at M + h and M - h (h = aero::mach_step(M)), whose central difference
+  /// gives the speed derivatives (StabilityResult::speed_derivatives); both or neither.
+  void set_speed_models(std::shared_ptr<const CoefficientModel> plus, std::shared_ptr<const CoefficientModel> minus);
   /// The combination c(state) of the unit solutions for a condition (dCp = U c).
   Eigen::VectorXd combination(const FlightCondition& fc) const;
 
@@ -162,6 +170,8 @@ class CoefficientModel {
   aero::QuadraticForces q_;
   // Rate pressures' force and moment maps (3 x k each; empty without rate aerodynamics).
   Eigen::MatrixXd rf_, rm_;
+  // The airplane at M +- h (speed derivatives), or null.
+  std::shared_ptr<const CoefficientModel> speed_plus_, speed_minus_;
   // Profile drag of the strips with a CDCL polar (both force models).
   ProfileDragStrips profile_;
   CoefficientIncrements increments_;

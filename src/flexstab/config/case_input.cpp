@@ -451,8 +451,9 @@ CaseInput read_case(const std::string& path) {
   }
   if (top.has("solution")) {
     const Node s = top["solution"];
-    s.only({"full_span", "forces"});
+    s.only({"full_span", "forces", "rate_aerodynamics"});
     c.full_span = s.has("full_span") && s["full_span"].flag();
+    if (s.has("rate_aerodynamics")) c.rate_aerodynamics = s["rate_aerodynamics"].flag();
     if (s.has("forces")) {
       const std::string f = s["forces"].text();
       const auto m = aero::force_model_named(f);

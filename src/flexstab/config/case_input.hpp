@@ -86,6 +86,9 @@ struct CaseInput {
   bool full_span = false;
   /// solution.forces: vortex (default) or linear (FLEXSTAB's pressure-times-normal forces).
   aero::ForceModel forces = aero::ForceModel::vortex;
+  /// solution.rate_aerodynamics: the low-frequency rate aerodynamics (Table 4, alpha-dot in
+  /// the dynamics; aero/rate_influence.hpp), on by default.
+  bool rate_aerodynamics = true;
   std::vector<ConditionInput> conditions;
   std::string output_directory;  ///< resolved against the case file's folder
   std::string sweep_file;        ///< output.file for sweeps (default sweep.h5), resolved

@@ -81,6 +81,12 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
                      "per alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate "
                      "c/2V; stability axes; pressure forces");
       }
+      if (r.stability.speed_derivatives) {
+        auto sd = g.group("speed_derivatives");
+        sd.write("value", r.stability.speed_derivatives->value);
+        sd.write_strings("outputs", {"CL", "CD", "CY", "Cl", "Cm", "Cn"});
+        sd.attribute("units", "per u/U0: M dC/dM at the condition (compressibility)");
+      }
       if (!r.columns.empty()) {
         auto sd = g.group("sdss");
         for (const auto& col : r.columns) {
@@ -100,6 +106,7 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
           if (col.statics.elevator_per_g) cg.attribute("elevator_per_g_deg", *col.statics.elevator_per_g * deg);
           cg.write("derivatives", col.stability.derivatives.value);
           if (col.stability.rate_derivatives) cg.write("rate_derivatives", col.stability.rate_derivatives->value);
+          if (col.stability.speed_derivatives) cg.write("speed_derivatives", col.stability.speed_derivatives->value);
           cg.write("dcp", std::vector<double>(col.dcp.data(), col.dcp.data() + col.dcp.size()));
           if (col.dynamics) {
             std::vector<double> re, im;

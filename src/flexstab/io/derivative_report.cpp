@@ -58,9 +58,14 @@ nlohmann::json stability_json(const analysis::StabilityResult& r, const analysis
         const std::string key = std::string(analysis::DerivativeTable::outputs[o]) + "_" + t.inputs[k];
         j[key] = finite(t.value(o, static_cast<Eigen::Index>(k)), key);
       }
+    if (r.speed_derivatives)
+      for (int o = 0; o < 6; ++o) {
+        const std::string key = std::string(analysis::DerivativeTable::outputs[o]) + "_u";
+        j[key] = finite(r.speed_derivatives->value(o, 0), key);
+      }
     j["rate_units"] =
         "per alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V; "
-        "pressure forces";
+        "pressure forces; OUT_u per u/U0 (M dC/dM)";
   }
   // No lift due to alpha: the neutral point does not exist; say so rather than print a number.
   j["x_np"] = r.x_np ? nlohmann::json(finite(*r.x_np, "x_np")) : nlohmann::json(nullptr);
@@ -120,6 +125,13 @@ std::string stability_table(const analysis::StabilityResult& r, const analysis::
         s += fmt::format(" {:11.6f}", finite(t.value(o, k), "rate derivative"));
       s += "\n";
     }
+  }
+  if (r.speed_derivatives) {
+    s += "\n  Speed derivatives per u/U0 (M dC/dM at this condition):";
+    for (int o = 0; o < 6; ++o)
+      s += fmt::format("  {}_u {:.6f}", analysis::DerivativeTable::outputs[o],
+                       finite(r.speed_derivatives->value(o, 0), "speed derivative"));
+    s += "\n";
   }
   if (r.x_np)
     s += fmt::format("\n  Neutral point x_np = {:.6f}   static margin (x_np - Xref)/Cref = {:.6f}\n", *r.x_np,

@@ -171,6 +171,14 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
           return cell(c.stability.rate_derivatives->value(o, static_cast<Eigen::Index>(in)), label);
         });
       }
+    // Speed derivatives, per u/U0 (M dC/dM at the condition); "-" where not computed.
+    for (int o = 0; o < 6; ++o) {
+      const std::string label = fmt::format("{}_u (M dC/dM)", analysis::DerivativeTable::outputs[o]);
+      row(label, [&](const analysis::ColumnResult& c) {
+        if (!c.stability.speed_derivatives) return cell(std::nullopt, "");
+        return cell(c.stability.speed_derivatives->value(o, 0), label);
+      });
+    }
   }
   // Table 8: roots and mode characteristics.
   bool any = false;
@@ -220,7 +228,8 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
   j["controls"] = h.controls;
   j["units"] =
       "SI; angles rad; derivatives per rad, stability axes; rates p b/2V, q c/2V, r b/2V; rate derivatives per "
-      "alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V";
+      "alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V; speed "
+      "derivatives per u/U0 (M dC/dM)";
   if (el) {
     auto inf_or = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     j["elastic"] = {{"divergence_free_free_Pa", inf_or(el->divergence_free_free)},
@@ -271,6 +280,15 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
       k["rate_derivatives"] = rd;
     } else {
       k["rate_derivatives"] = nullptr;
+    }
+    if (c.stability.speed_derivatives) {
+      nlohmann::json sd;
+      for (int o = 0; o < 6; ++o)
+        sd[std::string(analysis::DerivativeTable::outputs[o]) + "_u"] =
+            finite(c.stability.speed_derivatives->value(o, 0), "speed derivative");
+      k["speed_derivatives"] = sd;
+    } else {
+      k["speed_derivatives"] = nullptr;
     }
     const auto& st = c.statics;
     k["static_stability"] = {{"neutral_point", opt(st.neutral_point, "x_np")},
