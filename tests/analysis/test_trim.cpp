@@ -69,9 +69,11 @@ struct Airplane {
   config::AvlGeometry g;
   geometry::PanelSet ps;
   std::unique_ptr<analysis::RigidAerodynamics> aero;
-  explicit Airplane(double xcg, const config::ProfilePolar& wing_polar = {})
+  explicit Airplane(double xcg, const config::ProfilePolar& wing_polar = {}, double mach = 0.3, bool rates = true)
       : g(wing_tail(xcg, wing_polar)), ps(geometry::build_panels(g)) {
-    aero = std::make_unique<analysis::RigidAerodynamics>(ps, config::reference_of(g), 0.3, 0.0);
+    aero::AicOptions opt;
+    opt.rates = rates;
+    aero = std::make_unique<analysis::RigidAerodynamics>(ps, config::reference_of(g), mach, 0.0, opt);
   }
 };
 
@@ -156,8 +158,10 @@ TEST(Trim, ElevatorPerGEqualsTheSlopeOfPullUpTrims) {
               5e-3 * std::abs(*s.alpha_per_g));
 }
 
-TEST(Trim, SpeedStabilityEqualsTheSlopeOfTrimsInSpeed) {
-  const Airplane a(0.30);
+// At a fixed Mach number (no speed derivatives: the model is built without them), the
+// slope of trims in speed at one model.
+TEST(Trim, SpeedStabilityAtFixedMachEqualsTheSlopeOfTrimsInSpeed) {
+  const Airplane a(0.30, {}, 0.3, false);
   const auto t0 = target(49.5), t1 = target(50.0), t2 = target(50.5);
   const auto r0 = analysis::trim_symmetric(*a.aero, t0, {}), r2 = analysis::trim_symmetric(*a.aero, t2, {});
   const auto r1 = analysis::trim_symmetric(*a.aero, t1, {});
@@ -167,6 +171,26 @@ TEST(Trim, SpeedStabilityEqualsTheSlopeOfTrimsInSpeed) {
   ASSERT_TRUE(s.elevator_per_speed);
   EXPECT_GT(*s.elevator_per_speed, 0.0);  // a stable airplane needs down elevator to go faster
   EXPECT_NEAR(*s.elevator_per_speed, fd, 2e-3 * std::abs(fd));
+}
+
+// With compressibility: the speed derivatives C_L_u, C_m_u (M dC/dM) move the trim with
+// speed as the Mach number moves with it (M = 0.3 V / 50 m/s here). Reference: trims at
+// V = 50 -+ 0.5 m/s, each with its own airplane built at its own Mach number (new AIC),
+// central difference (second-order error ~1e-4); the fixed-Mach figure differs by more
+// than ten times the tolerance, so the test sees the speed derivatives' part.
+TEST(Trim, SpeedStabilityWithCompressibilityEqualsTheSlopeOfTrimsAtTheirMachNumbers) {
+  const Airplane a0(0.30, {}, 0.3 * 49.5 / 50.0), a1(0.30), a2(0.30, {}, 0.3 * 50.5 / 50.0);
+  const Airplane fixed(0.30, {}, 0.3, false);
+  const auto t0 = target(49.5), t1 = target(50.0), t2 = target(50.5);
+  const auto r0 = analysis::trim_symmetric(*a0.aero, t0, {}), r2 = analysis::trim_symmetric(*a2.aero, t2, {});
+  const auto r1 = analysis::trim_symmetric(*a1.aero, t1, {});
+  const auto s = analysis::static_stability(*a1.aero, t1, r1, kMass, kRho);
+  const auto sf = analysis::static_stability(*fixed.aero, t1, analysis::trim_symmetric(*fixed.aero, t1, {}), kMass, kRho);
+  const double fd = (r2.condition.delta[1] - r0.condition.delta[1]) / 1.0;
+  ASSERT_TRUE(s.elevator_per_speed && sf.elevator_per_speed);
+  EXPECT_NEAR(*s.elevator_per_speed, fd, 2e-3 * std::abs(fd));
+  EXPECT_GT(std::abs(*s.elevator_per_speed - *sf.elevator_per_speed), 10 * 2e-3 * std::abs(fd));
+  EXPECT_NEAR(*s.alpha_per_speed, (r2.condition.alpha - r0.condition.alpha) / 1.0, 2e-3 * std::abs(*s.alpha_per_speed));
 }
 
 TEST(Trim, NeutralPointIsWhereCmAlphaVanishesAndMarginsFollowTheirFormulas) {

@@ -42,6 +42,12 @@ StaticStability static_stability(const CoefficientModel& m, const TrimTarget& t,
     s1 -= (c1.CL - c0.CL) / dq * dqdv;
     s2 -= (c1.Cm - c0.Cm) / dq * dqdv;
   }
+  // The Mach number moves with the speed too (dM/dV = M/V at a given altitude): with the
+  // speed derivatives C_X_u = M dC_X/dM, dC_X/dV = C_X_u / V at fixed alpha and controls.
+  if (s.speed_derivatives) {
+    s1 -= s.speed_derivatives->get("CL", "u") / V;
+    s2 -= s.speed_derivatives->get("Cm", "u") / V;
+  }
   out.alpha_per_speed = (cmd * s1 - cld * s2) / det;
   out.elevator_per_speed = (cla * s2 - cma * s1) / det;
   return out;
