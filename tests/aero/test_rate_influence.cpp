@@ -51,6 +51,7 @@ std::unique_ptr<Model> model(const config::AvlGeometry& g, double mach) {
 aero::RateInfluence rate_of(const Model& m, int subpanels = 8) {
   aero::RateInfluenceOptions o;
   o.subpanels = subpanels;
+  o.comm = &m.aero->aic().communicator();  // rows shared among the ranks (the test runs at 1 and 2)
   const auto* a = m.aero.get();
   return aero::RateInfluence(m.panels, m.aero->mach(), [a](const Eigen::MatrixXd& b) { return a->solve(b); }, o);
 }

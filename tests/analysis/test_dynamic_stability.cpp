@@ -287,3 +287,22 @@ TEST(DynamicStability, InertiaAxesAndBadInput) {
   in.lateral.reset();
   EXPECT_THROW(dynamic_stability(in), AnalysisError);
 }
+
+// The reduced-frequency warning of the low-frequency rate aerodynamics: an oscillatory root
+// at k = omega_d c/(2V) above kLowFrequencyLimit is named with its k, one below is not, and
+// real roots never are (c = 2 m, V = 100 m/s: k = omega_d / 100).
+TEST(DynamicStability, RootsBeyondTheLowFrequencyRangeAreNamed) {
+  analysis::DynamicStabilityResult r;
+  analysis::AxisDynamics lo;
+  analysis::ModeCharacteristics fast, slow, real;
+  fast.name = "elastic-like", fast.oscillatory = true, fast.root = {-1.0, 8.0};   // k = 0.08
+  slow.name = "short period", slow.oscillatory = true, slow.root = {-1.0, 3.0};   // k = 0.03
+  real.name = "roll", real.root = {-40.0, 0.0};
+  lo.modes = {fast, slow, real};
+  r.longitudinal = lo;
+  const auto w = analysis::reduced_frequency_warnings(r, 2.0, 100.0);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("elastic-like"), std::string::npos);
+  EXPECT_NE(w[0].find("0.080"), std::string::npos);
+  EXPECT_TRUE(analysis::reduced_frequency_warnings(r, 2.0, 1000.0).empty());  // k = 0.008
+}

@@ -296,4 +296,22 @@ DynamicStabilityResult dynamic_stability(const DynamicStabilityInput& in) {
   return r;
 }
 
+std::vector<std::string> reduced_frequency_warnings(const DynamicStabilityResult& r, double c, double V,
+                                                    double limit) {
+  std::vector<std::string> out;
+  for (const auto* axis : {&r.longitudinal, &r.lateral}) {
+    if (!*axis) continue;
+    for (const auto& m : (*axis)->modes) {
+      if (!m.oscillatory) continue;
+      const double k = std::abs(m.root.imag()) * c / (2.0 * V);
+      if (k > limit)
+        out.push_back(fmt::format("{}: reduced frequency k = omega_d c/(2V) = {:.3f} exceeds {:.2f}, the range of the "
+                                  "low-frequency rate aerodynamics (first order in frequency): its alpha-dot terms "
+                                  "are approximate there",
+                                  m.name, k, limit));
+    }
+  }
+  return out;
+}
+
 }  // namespace flexstab::analysis

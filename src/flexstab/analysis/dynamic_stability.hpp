@@ -107,4 +107,17 @@ Eigen::Matrix4d lateral_matrix(const ReferenceGeometry& g, const MassProperties&
 /// definite, a non-finite derivative, and any eigenvalue that is not finite.
 DynamicStabilityResult dynamic_stability(const DynamicStabilityInput& in);
 
+/// The reduced frequency above which the low-frequency (first-order in frequency) rate
+/// aerodynamics are out of their range, k = omega_d c / (2V) (chord-based for every root:
+/// the chord sets the aerodynamic lag). In 2-D incompressible flow the first-order expansion
+/// of Theodorsen's C(k) misses G(k) by 7% at k = 0.02, 19% at 0.05 and 40% at 0.1
+/// (../shared/reference/dynamics-and-loads.md item 2, its table against its expansion); a
+/// finite wing's trailing vortices cut the logarithm, so 0.05 is taken as the bound.
+inline constexpr double kLowFrequencyLimit = 0.05;
+
+/// One sentence for each oscillatory root of `r` whose reduced frequency omega_d c/(2V)
+/// exceeds `limit` (c the reference chord, m; V m/s), naming the mode, k and the limit.
+std::vector<std::string> reduced_frequency_warnings(const DynamicStabilityResult& r, double c, double V,
+                                                    double limit = kLowFrequencyLimit);
+
 }  // namespace flexstab::analysis

@@ -171,6 +171,9 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
     dyn.lateral = la;
     r.dynamics = dynamic_stability(dyn);
     if (r.stability.rate_derivatives)
+      for (const auto& w : reduced_frequency_warnings(*r.dynamics, ref.cref, *air->speed))
+        r.notes.push_back("warning: " + w);
+    if (r.stability.rate_derivatives)
       r.notes.push_back(std::string("dynamics with the alpha-dot derivatives of the low-frequency aerodynamics "
                                     "(Table 4); beta-dot and the acceleration derivatives are printed but not in the "
                                     "equations (Etkin & Reid's model); ") +
