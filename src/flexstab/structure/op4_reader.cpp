@@ -79,9 +79,10 @@ struct NumberFormat {
   int per_line = 0, width = 0;
 };
 
-// "1P,3E23.16", "1P,5E16.9", "3D23.16", "(1P,5E16.9)": values per line and field width.
+// "1P,3E23.16", "1P,5E16.9", "3D23.16", "(1P,5E16.9)": values per line and field width,
+// each at most three digits (so that they convert without overflow).
 NumberFormat number_format(Lines& in, const std::string& text) {
-  static const std::regex re(R"(^\(?\s*(?:1P\s*,\s*)?(\d+)\s*[ED]\s*(\d+)\s*\.\s*\d+\s*\)?$)");
+  static const std::regex re(R"(^\(?\s*(?:1P\s*,\s*)?(\d{1,3})\s*[ED]\s*(\d{1,3})\s*\.\s*\d+\s*\)?$)");
   std::smatch m;
   const std::string t = upper(trim(text));
   if (!std::regex_match(t, m, re))
