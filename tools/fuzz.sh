@@ -2,10 +2,11 @@
 # The readers under clang with ASan + UBSan: each libFuzzer target first replays its seeds
 # (its valid inputs in tests/fuzz/corpus/<target>/ and every file of the bad-input corpus
 # tests/inputs/ it reads), then mutates them, on a scratch copy.
-#   tools/fuzz.sh --runs N   N mutations per target from libFuzzer seed 1: the same inputs on
-#                            every machine, so a failure in the test suite (which runs this
-#                            with N = FLEXSTAB_FUZZ_RUNS, default 20000) is one anyone can
-#                            rerun, not the luck of a random search.
+#   tools/fuzz.sh --runs N   N mutations per target from libFuzzer seed 1: a bounded search
+#                            for the test suite (N = FLEXSTAB_FUZZ_RUNS, default 20000).
+#                            Repeatable for one build; any code change shifts the coverage
+#                            features and so the path (a reader's old bug can surface on an
+#                            unrelated commit: its artifact reproduces it).
 #   tools/fuzz.sh SECONDS    a search for SECONDS per target from a random seed (a longer one:
 #                            `tools/fuzz.sh 3600`); run it when a reader changes.
 # A crash, a sanitizer report, a leak or an escaping exception stops the script with the

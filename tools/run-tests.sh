@@ -2,7 +2,8 @@
 # The whole test suite on a fresh Debian 12 machine: install what is missing, configure,
 # build, run ctest (unit, validation and 2-rank MPI tests); then the readers under ASan +
 # UBSan (the bad-input corpus) and each libFuzzer target for FLEXSTAB_FUZZ_RUNS (default
-# 20000) mutations from a fixed seed with tools/fuzz.sh, the same on every machine.
+# 20000) mutations from a fixed seed with tools/fuzz.sh (bounded; the path shifts with any
+# code change, as libFuzzer's coverage features do).
 # FLEXSTAB_FUZZ_RUNS=0 leaves the sanitizer stage out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
