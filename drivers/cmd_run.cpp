@@ -23,6 +23,7 @@
 #include "flexstab/io/case_results.hpp"
 #include "flexstab/io/derivative_report.hpp"
 #include "flexstab/io/error_estimate_report.hpp"
+#include "flexstab/io/residual_elastic_report.hpp"
 #include "flexstab/io/sdss_report.hpp"
 #include "flexstab/io/structure_results.hpp"
 #include "flexstab/structure/flexibility.hpp"
@@ -75,6 +76,11 @@ void add_run_command(CLI::App& app, Action& action) {
         if (!ca.columns.empty()) {
           j["sdss"] = io::sdss_json(ca.header, ca.columns, ca.elastic);
           report += io::sdss_table(ca.header, ca.columns, ca.elastic);
+          if (ca.residual_elastic) {
+            j["sdss"]["residual_elastic"] = io::residual_elastic_json(*ca.residual_elastic);
+            report += io::residual_elastic_table(*ca.residual_elastic, ca.columns);
+            r.residual_elastic = ca.residual_elastic;
+          }
           if (est) {
             std::vector<std::string> names;
             for (std::size_t k = 0; k < ca.columns.size(); ++k) {

@@ -21,6 +21,7 @@
 #include "flexstab/core/error.hpp"
 #include "flexstab/io/atomic_file.hpp"
 #include "flexstab/io/output_lock.hpp"
+#include "flexstab/io/residual_elastic_report.hpp"
 #include "flexstab/io/sdss_report.hpp"
 #include "flexstab/io/sweep_file.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
@@ -88,6 +89,7 @@ std::vector<nlohmann::json> solve_mach(const config::CaseInput& c, const std::ve
         fc.delta = config::parse_control_settings(settings, ps.control_names, c.file + ": sweep.controls");
         const pipeline::ConditionAnalysis ca = analysis.analyse(*ci);
         if (!ca.columns.empty()) r["sdss"] = io::sdss_json(ca.header, ca.columns, ca.elastic);
+        if (ca.residual_elastic) r["sdss"]["residual_elastic"] = io::residual_elastic_json(*ca.residual_elastic);
         const auto s = aero.analyse(fc);
         const auto& k = s.coefficients;
         r["coefficients"] = {{"CL", k.CL}, {"CD", k.CD}, {"CDi", k.CDi}, {"CY", k.CY}, {"Cl", k.Cl},

@@ -3,6 +3,8 @@
 # Each condition is trimmed (alpha and elevator) at its altitude and Mach number, then
 # analysed rigid, static-elastic free-free (mean axes) and static-elastic fixed-free
 # (clamped at the wing root), with the roots of the controls-fixed dynamics.
+# The residual-elastic dynamics (`dynamics:`) keep the six lowest free-free elastic modes
+# as dynamic states, 2% damped, the others as residual flexibility.
 # The tail and the fin have no elastic axis: they are rigid (the report says so).
 # Stiffness and mass are of the order of a 60-tonne narrow-body transport, made up for
 # the example (not a real airplane).
@@ -14,6 +16,7 @@ output:
 structure:
   mass: consistent
   modes: 12
+  dynamics: {modes: 6, damping: 0.02}   # residual-elastic dynamics: retained modes, zeta
   clamp: {axis: wing, point: 0}
   axes:
     - name: fuselage

@@ -9,3 +9,4 @@ set_tests_properties(test_static_elastic PROPERTIES FIXTURES_REQUIRED reference_
 flexstab_add_reference(aircraft_modes aircraft_modes.py)
 set_tests_properties(test_dynamic_stability PROPERTIES FIXTURES_REQUIRED reference_aircraft_modes)
 flexstab_add_test(test_rigid_aerodynamics SOURCES test_rigid_aerodynamics.cpp)
+flexstab_add_test(test_residual_elastic SOURCES test_residual_elastic.cpp)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <numbers>
+#include <stdexcept>
 
 #include "flexstab/core/error.hpp"
 
@@ -97,6 +98,71 @@ ModeCharacteristics make_mode(const Eigen4& e, const Group& gr, const std::strin
 
 }  // namespace
 
+std::vector<NamedRoot> longitudinal_modes(const std::vector<std::complex<double>>& values) {
+  if (values.size() != 4) throw std::logic_error("longitudinal_modes: four roots expected");
+  Eigen4 e;
+  e.values = values;
+  // The two roots of largest modulus belong to the short period, the two smallest to the
+  // phugoid (the classical separation of the symmetric modes, Etkin & Reid sec. 6.2).
+  std::vector<std::size_t> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::abs(e.values[a]) > std::abs(e.values[b]);
+  });
+  auto same_pair = [&](std::size_t a, std::size_t b) {
+    return is_complex(e.values[a]) && is_complex(e.values[b]) &&
+           std::abs(e.values[a] - std::conj(e.values[b])) <= 1e-9 * std::abs(e.values[a]);
+  };
+  auto both_real = [&](std::size_t a, std::size_t b) { return !is_complex(e.values[a]) && !is_complex(e.values[b]); };
+  auto name_of = [&](std::size_t idx) -> std::string {
+    const bool in_sp = idx == order[0] || idx == order[1];
+    const std::size_t a = in_sp ? order[0] : order[2], b = in_sp ? order[1] : order[3];
+    const char* base = in_sp ? "short period" : "phugoid";
+    if (same_pair(a, b)) return base;
+    if (both_real(a, b)) return std::string(in_sp ? "short-period" : "phugoid") + " (real)";
+    return "coupled";
+  };
+  // Short period first, then phugoid, as Table 8 lists them; relative to theta.
+  std::vector<Group> sorted = group_roots(e);
+  std::sort(sorted.begin(), sorted.end(), [&](const Group& a, const Group& b) {
+    return std::abs(e.values[a.index]) > std::abs(e.values[b.index]);
+  });
+  std::vector<NamedRoot> out;
+  for (const Group& gr : sorted) out.push_back({gr.index, gr.pair, name_of(gr.index), 3});
+  return out;
+}
+
+std::vector<NamedRoot> lateral_modes(const std::vector<std::complex<double>>& values) {
+  if (values.size() != 4) throw std::logic_error("lateral_modes: four roots expected");
+  Eigen4 e;
+  e.values = values;
+  const auto groups = group_roots(e);
+  std::vector<Group> pairs, reals;
+  for (const auto& gr : groups) (gr.pair ? pairs : reals).push_back(gr);
+  auto by_modulus = [&](const Group& a, const Group& b) { return std::abs(e.values[a.index]) > std::abs(e.values[b.index]); };
+  std::sort(pairs.begin(), pairs.end(), by_modulus);
+  std::sort(reals.begin(), reals.end(), by_modulus);
+  // Dutch roll: the oscillatory pair (relative to beta, Table 8's |phi/beta|); roll
+  // subsidence: the real root of large modulus; spiral: the small one (Etkin & Reid
+  // sec. 6.8). Other patterns are named for what they are.
+  std::vector<NamedRoot> out;
+  if (pairs.size() == 1 && reals.size() == 2) {
+    out.push_back({pairs[0].index, true, "Dutch roll", 0});
+    out.push_back({reals[0].index, false, "roll", 3});
+    out.push_back({reals[1].index, false, "spiral", 3});
+  } else if (pairs.size() == 2) {
+    out.push_back({pairs[0].index, true, "Dutch roll", 0});
+    out.push_back({pairs[1].index, true, "roll-spiral (coupled)", 3});
+  } else {
+    for (std::size_t i = 0; i < reals.size(); ++i) {
+      const std::string n = i == 0 ? "roll" : (i + 1 == reals.size() ? "spiral" : "coupled (real)");
+      out.push_back({reals[i].index, false, n, i == 0 || i + 1 == reals.size() ? std::size_t{3} : std::size_t{0}});
+    }
+  }
+  return out;
+}
+
+bool is_oscillatory(std::complex<double> root) { return is_complex(root); }
+
 MassProperties to_stability_axes(const MassProperties& b, double a) {
   const double c = std::cos(a), s = std::sin(a);
   MassProperties out = b;
@@ -106,8 +172,8 @@ MassProperties to_stability_axes(const MassProperties& b, double a) {
   return out;
 }
 
-Eigen::Matrix4d longitudinal_matrix(const ReferenceGeometry& geo, const MassProperties& mp, const ReferenceFlight& f,
-                                    const LongitudinalDerivatives& d) {
+PlantEquations longitudinal_equations(const ReferenceGeometry& geo, const MassProperties& mp, const ReferenceFlight& f,
+                                      const LongitudinalDerivatives& d) {
   check_flight(f);
   require_positive(geo.S, "reference area S");
   require_positive(geo.c, "reference chord c");
@@ -146,11 +212,17 @@ Eigen::Matrix4d longitudinal_matrix(const ReferenceGeometry& geo, const MassProp
   F.row(3) << 0, 0, 1, 0;
   if (!(m - Zwd > 0))
     throw AnalysisError(fmt::format("dynamic stability: m - Z_wdot = {} kg is not positive (CL_alphadot too large)", m - Zwd));
-  return solve_plant(E, F);
+  return {E, F};
 }
 
-Eigen::Matrix4d lateral_matrix(const ReferenceGeometry& geo, const MassProperties& mp, const ReferenceFlight& f,
-                               const LateralDerivatives& d) {
+Eigen::Matrix4d longitudinal_matrix(const ReferenceGeometry& geo, const MassProperties& mp, const ReferenceFlight& f,
+                                    const LongitudinalDerivatives& d) {
+  const PlantEquations p = longitudinal_equations(geo, mp, f, d);
+  return solve_plant(p.E, p.F);
+}
+
+PlantEquations lateral_equations(const ReferenceGeometry& geo, const MassProperties& mp, const ReferenceFlight& f,
+                                 const LateralDerivatives& d) {
   check_flight(f);
   require_positive(geo.S, "reference area S");
   require_positive(geo.b, "reference span b");
@@ -185,7 +257,13 @@ Eigen::Matrix4d lateral_matrix(const ReferenceGeometry& geo, const MassPropertie
   F.row(1) << Lb, Lp, Lr, 0;
   F.row(2) << Nb, Np, Nr, 0;
   F.row(3) << 0, 1, std::tan(th0), 0;
-  return solve_plant(E, F);
+  return {E, F};
+}
+
+Eigen::Matrix4d lateral_matrix(const ReferenceGeometry& geo, const MassProperties& mp, const ReferenceFlight& f,
+                               const LateralDerivatives& d) {
+  const PlantEquations p = lateral_equations(geo, mp, f, d);
+  return solve_plant(p.E, p.F);
 }
 
 DynamicStabilityResult dynamic_stability(const DynamicStabilityInput& in) {
@@ -229,32 +307,8 @@ DynamicStabilityResult dynamic_stability(const DynamicStabilityInput& in) {
     // Mode shapes in the variables of Table 8: u/U0, alpha = w/U0, q, theta; relative to theta.
     const std::vector<std::string> names{"u/U0", "alpha", "q [rad/s]", "theta"};
     const std::vector<double> scale{1 / U, 1 / U, 1, 1};
-    // The two roots of largest modulus belong to the short period, the two smallest to the
-    // phugoid (the classical separation of the symmetric modes, Etkin & Reid sec. 6.2).
-    std::vector<std::size_t> order{0, 1, 2, 3};
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return std::abs(e.values[a]) > std::abs(e.values[b]);
-    });
-    auto same_pair = [&](std::size_t a, std::size_t b) {
-      return is_complex(e.values[a]) && is_complex(e.values[b]) &&
-             std::abs(e.values[a] - std::conj(e.values[b])) <= 1e-9 * std::abs(e.values[a]);
-    };
-    auto both_real = [&](std::size_t a, std::size_t b) { return !is_complex(e.values[a]) && !is_complex(e.values[b]); };
-    const auto groups = group_roots(e);
-    auto name_of = [&](std::size_t idx) -> std::string {
-      const bool in_sp = idx == order[0] || idx == order[1];
-      const std::size_t a = in_sp ? order[0] : order[2], b = in_sp ? order[1] : order[3];
-      const char* base = in_sp ? "short period" : "phugoid";
-      if (same_pair(a, b)) return base;
-      if (both_real(a, b)) return std::string(in_sp ? "short-period" : "phugoid") + " (real)";
-      return "coupled";
-    };
-    // Short period first, then phugoid, as Table 8 lists them.
-    std::vector<Group> sorted = groups;
-    std::sort(sorted.begin(), sorted.end(), [&](const Group& a, const Group& b) {
-      return std::abs(e.values[a.index]) > std::abs(e.values[b.index]);
-    });
-    for (const Group& gr : sorted) ax.modes.push_back(make_mode(e, gr, name_of(gr.index), names, scale, 3));
+    for (const NamedRoot& nr : longitudinal_modes(e.values))
+      ax.modes.push_back(make_mode(e, {nr.index, nr.pair}, nr.name, names, scale, nr.reference));
     r.longitudinal = std::move(ax);
   }
 
@@ -267,30 +321,8 @@ DynamicStabilityResult dynamic_stability(const DynamicStabilityInput& in) {
     ax.roots = e.values;
     const std::vector<std::string> names{"beta", "p [rad/s]", "r [rad/s]", "phi"};
     const std::vector<double> scale{1, 1, 1, 1};
-    const auto groups = group_roots(e);
-    std::vector<Group> pairs, reals;
-    for (const auto& gr : groups) (gr.pair ? pairs : reals).push_back(gr);
-    auto by_modulus = [&](const Group& a, const Group& b) {
-      return std::abs(e.values[a.index]) > std::abs(e.values[b.index]);
-    };
-    std::sort(pairs.begin(), pairs.end(), by_modulus);
-    std::sort(reals.begin(), reals.end(), by_modulus);
-    // Dutch roll: the oscillatory pair (relative to beta, Table 8's |phi/beta|); roll
-    // subsidence: the real root of large modulus; spiral: the small one (Etkin & Reid
-    // sec. 6.8). Other patterns are named for what they are.
-    if (pairs.size() == 1 && reals.size() == 2) {
-      ax.modes.push_back(make_mode(e, pairs[0], "Dutch roll", names, scale, 0));
-      ax.modes.push_back(make_mode(e, reals[0], "roll", names, scale, 3));
-      ax.modes.push_back(make_mode(e, reals[1], "spiral", names, scale, 3));
-    } else if (pairs.size() == 2) {
-      ax.modes.push_back(make_mode(e, pairs[0], "Dutch roll", names, scale, 0));
-      ax.modes.push_back(make_mode(e, pairs[1], "roll-spiral (coupled)", names, scale, 3));
-    } else {
-      for (std::size_t i = 0; i < reals.size(); ++i) {
-        const std::string n = i == 0 ? "roll" : (i + 1 == reals.size() ? "spiral" : "coupled (real)");
-        ax.modes.push_back(make_mode(e, reals[i], n, names, scale, i == 0 || i + 1 == reals.size() ? 3 : 0));
-      }
-    }
+    for (const NamedRoot& nr : lateral_modes(e.values))
+      ax.modes.push_back(make_mode(e, {nr.index, nr.pair}, nr.name, names, scale, nr.reference));
     r.lateral = std::move(ax);
   }
   return r;

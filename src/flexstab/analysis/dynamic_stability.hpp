@@ -96,6 +96,35 @@ struct DynamicStabilityResult {
   std::vector<std::string> notes;            ///< defaults taken, consistency remarks
 };
 
+/// The perturbation equations before E is inverted, E x' = F x (Etkin & Reid eqs. 4.9,18
+/// and 4.9,19 with the inertia-like terms on the left), checked input: what a larger system
+/// (the residual-elastic airplane, analysis/residual_elastic.hpp) embeds unchanged.
+struct PlantEquations {
+  Eigen::Matrix4d E, F;
+};
+PlantEquations longitudinal_equations(const ReferenceGeometry& g, const MassProperties& m, const ReferenceFlight& f,
+                                      const LongitudinalDerivatives& d);
+PlantEquations lateral_equations(const ReferenceGeometry& g, const MassProperties& m, const ReferenceFlight& f,
+                                 const LateralDerivatives& d);
+
+/// One named mode of an axis: a root (for a pair, its member of positive imaginary part) by
+/// its index among the axis' four roots, and the state (index among the axis' four) its
+/// mode shape is taken relative to (theta; beta for the Dutch roll, phi for roll and spiral).
+struct NamedRoot {
+  std::size_t index = 0;
+  bool pair = false;
+  std::string name;
+  std::size_t reference = 0;
+};
+/// The four roots of the longitudinal (u, w, q, theta) or lateral (beta, p, r, phi)
+/// equations named by the classical separation, in Table 8's order: short period (the pair
+/// of largest modulus) then phugoid; Dutch roll, roll (the real root of large modulus),
+/// spiral (Etkin & Reid secs. 6.2, 6.8). Other patterns are named for what they are.
+std::vector<NamedRoot> longitudinal_modes(const std::vector<std::complex<double>>& roots);
+std::vector<NamedRoot> lateral_modes(const std::vector<std::complex<double>>& roots);
+/// The test the modes use for an oscillatory root (|Im| > 1e-9 |lambda|).
+bool is_oscillatory(std::complex<double> root);
+
 /// Plant matrices (Etkin & Reid eqs. 4.9,18 and 4.9,19), checked input.
 Eigen::Matrix4d longitudinal_matrix(const ReferenceGeometry& g, const MassProperties& m, const ReferenceFlight& f,
                                     const LongitudinalDerivatives& d);

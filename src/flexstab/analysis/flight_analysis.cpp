@@ -6,10 +6,6 @@
 
 namespace flexstab::analysis {
 
-namespace {
-
-/// The geometry-axes inertia (x aft, z up) to FLEXSTAB's body axes (x forward, z down):
-/// a half turn about y leaves the moments and the x-z product unchanged.
 MassProperties body_inertia(const AirplaneMass& m) {
   const Eigen::Matrix3d& J = *m.inertia;
   MassProperties b;
@@ -19,8 +15,6 @@ MassProperties body_inertia(const AirplaneMass& m) {
   return b;
 }
 
-}  // namespace
-
 namespace {
 double state_distance(const FlightCondition& a, const FlightCondition& b) {
   double d = std::abs(a.alpha - b.alpha) + std::abs(a.beta - b.beta) + std::abs(a.phat - b.phat) +
@@ -29,6 +23,41 @@ double state_distance(const FlightCondition& a, const FlightCondition& b) {
   return d;
 }
 }  // namespace
+
+LongitudinalDerivatives longitudinal_derivatives(const StabilityResult& r) {
+  const auto& d = r.derivatives;
+  LongitudinalDerivatives lo;
+  lo.CL = r.coefficients.CL;
+  lo.CD = r.coefficients.CD;
+  lo.CL_alpha = d.get("CL", "alpha");
+  lo.CD_alpha = d.get("CD", "alpha");
+  lo.Cm_alpha = d.get("Cm", "alpha");
+  lo.Cm_q = d.get("Cm", "q");
+  lo.CL_q = d.get("CL", "q");
+  lo.CD_q = d.get("CD", "q");
+  // Table 4 (aero/rate_influence.hpp) where the model has it: the alpha-dot derivatives
+  // enter the longitudinal equations (Z_wdot, M_wdot; Etkin & Reid eq. 4.9,18).
+  if (r.rate_derivatives) {
+    lo.CL_alphadot = r.rate_derivatives->get("CL", "alpha_dot");
+    lo.Cm_alphadot = r.rate_derivatives->get("Cm", "alpha_dot");
+  }
+  // Speed derivatives per u/U0 (M dC/dM; Etkin & Reid's C_X_u, eq. 4.9,18), where known.
+  if (r.speed_derivatives) {
+    lo.CL_u = r.speed_derivatives->get("CL", "u");
+    lo.CD_u = r.speed_derivatives->get("CD", "u");
+    lo.Cm_u = r.speed_derivatives->get("Cm", "u");
+  }
+  return lo;
+}
+
+LateralDerivatives lateral_derivatives(const StabilityResult& r) {
+  const auto& d = r.derivatives;
+  LateralDerivatives la;
+  la.CY_beta = d.get("CY", "beta"), la.Cl_beta = d.get("Cl", "beta"), la.Cn_beta = d.get("Cn", "beta");
+  la.CY_p = d.get("CY", "p"), la.Cl_p = d.get("Cl", "p"), la.Cn_p = d.get("Cn", "p");
+  la.CY_r = d.get("CY", "r"), la.Cl_r = d.get("Cl", "r"), la.Cn_r = d.get("Cn", "r");
+  return la;
+}
 
 ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, const FlightCondition& given,
                             const std::optional<AirData>& air, const std::optional<AirplaneMass>& mass,
@@ -136,39 +165,13 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
     r.statics.neutral_point = *r.stability.x_np;
   }
   if (can_trim && mass->inertia && air->density) {
-    const auto& d = r.stability.derivatives;
     const auto& ref = m.reference();
     DynamicStabilityInput dyn;
     dyn.geometry = {ref.sref, ref.cref, ref.bref};
     dyn.mass = to_stability_axes(body_inertia(*mass), fc.alpha);
     dyn.flight = {*air->speed, *air->density, target.flight_path, g};
-    LongitudinalDerivatives lo;
-    lo.CL = r.stability.coefficients.CL;
-    lo.CD = r.stability.coefficients.CD;
-    lo.CL_alpha = d.get("CL", "alpha");
-    lo.CD_alpha = d.get("CD", "alpha");
-    lo.Cm_alpha = d.get("Cm", "alpha");
-    lo.Cm_q = d.get("Cm", "q");
-    lo.CL_q = d.get("CL", "q");
-    lo.CD_q = d.get("CD", "q");
-    // Table 4 (aero/rate_influence.hpp) where the model has it: the alpha-dot derivatives
-    // enter the longitudinal equations (Z_wdot, M_wdot; Etkin & Reid eq. 4.9,18).
-    if (r.stability.rate_derivatives) {
-      lo.CL_alphadot = r.stability.rate_derivatives->get("CL", "alpha_dot");
-      lo.Cm_alphadot = r.stability.rate_derivatives->get("Cm", "alpha_dot");
-    }
-    // Speed derivatives per u/U0 (M dC/dM; Etkin & Reid's C_X_u, eq. 4.9,18), where known.
-    if (r.stability.speed_derivatives) {
-      lo.CL_u = r.stability.speed_derivatives->get("CL", "u");
-      lo.CD_u = r.stability.speed_derivatives->get("CD", "u");
-      lo.Cm_u = r.stability.speed_derivatives->get("Cm", "u");
-    }
-    dyn.longitudinal = lo;
-    LateralDerivatives la;
-    la.CY_beta = d.get("CY", "beta"), la.Cl_beta = d.get("Cl", "beta"), la.Cn_beta = d.get("Cn", "beta");
-    la.CY_p = d.get("CY", "p"), la.Cl_p = d.get("Cl", "p"), la.Cn_p = d.get("Cn", "p");
-    la.CY_r = d.get("CY", "r"), la.Cl_r = d.get("Cl", "r"), la.Cn_r = d.get("Cn", "r");
-    dyn.lateral = la;
+    dyn.longitudinal = longitudinal_derivatives(r.stability);
+    dyn.lateral = lateral_derivatives(r.stability);
     r.dynamics = dynamic_stability(dyn);
     if (r.stability.rate_derivatives)
       for (const auto& w : reduced_frequency_warnings(*r.dynamics, ref.cref, *air->speed))

@@ -95,6 +95,15 @@ struct ConditionHeader {
   std::vector<std::string> controls;
 };
 
+/// The geometry-axes inertia (x aft, z up) to FLEXSTAB's body axes (x forward, z down):
+/// a half turn about y leaves the moments and the x-z product unchanged. Needs the inertia.
+MassProperties body_inertia(const AirplaneMass& m);
+
+/// The derivatives the dynamics take from a stability result: Etkin & Reid's model, with
+/// Table 4's alpha-dot pair and the speed derivatives where the result has them.
+LongitudinalDerivatives longitudinal_derivatives(const StabilityResult& r);
+LateralDerivatives lateral_derivatives(const StabilityResult& r);
+
 ColumnResult analyse_column(const std::string& name, const ColumnInputs& in, const FlightCondition& given,
                             const std::optional<AirData>& air, const std::optional<AirplaneMass>& mass,
                             const std::optional<TrimRequest>& trim, double g = 9.80665);

@@ -42,10 +42,12 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
     // before the pressure increments (data, not solutions of the system).
     aero::RateInfluenceOptions ro;
     ro.comm = &aic_.communicator();
-    const aero::RateInfluence ri(ps, mach, [this](const Eigen::MatrixXd& b) { return solver_.solve(b); }, ro);
-    rate = ri.rate_pressures(rhs, u);
-    rate_seconds_[0] = ri.timings().kernels;
-    rate_seconds_[1] = ri.timings().solve;
+    // Kept: the elastic modes' rate pressures use it later (rate_pressures).
+    rate_operator_ = std::make_unique<const aero::RateInfluence>(
+        ps, mach, [this](const Eigen::MatrixXd& b) { return solver_.solve(b); }, ro);
+    rate = rate_operator_->rate_pressures(rhs, u);
+    rate_seconds_[0] = rate_operator_->timings().kernels;
+    rate_seconds_[1] = rate_operator_->timings().solve;
   }
   // The unit solutions' Mach tangent (speed derivatives, below), of the solutions alone
   // (the pressure increments are data, constant in M).
@@ -92,6 +94,13 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
   unit.dcp = std::move(u);
   unit.rate = std::move(rate);
   set_unit_solutions(std::move(unit));
+}
+
+RigidAerodynamics::~RigidAerodynamics() = default;
+
+Eigen::MatrixXd RigidAerodynamics::rate_pressures(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& steady) const {
+  if (!rate_operator_) throw std::logic_error("rate_pressures: the model was built without the rate aerodynamics");
+  return rate_operator_->rate_pressures(rhs, steady);
 }
 
 void CoefficientModel::set_speed_models(std::shared_ptr<const CoefficientModel> plus,
@@ -199,7 +208,8 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> CoefficientModel::combination(const T* s) co
   using std::sin;
   const T alpha = s[0], beta = s[1];
   const std::size_t m = control_count();
-  Eigen::Matrix<T, Eigen::Dynamic, 1> c(6 + 3 * static_cast<Eigen::Index>(m) + (unit_.offset ? 1 : 0));
+  const Eigen::Index base = 6 + 3 * static_cast<Eigen::Index>(m) + (unit_.offset ? 1 : 0);
+  Eigen::Matrix<T, Eigen::Dynamic, 1> c(base + unit_.extra);
   // Unit wind in geometry axes (x aft, y right, z up): the air moves aft, up for alpha > 0,
   // to the left for beta > 0.
   const T w[3] = {cos(alpha) * cos(beta), -sin(beta), sin(alpha) * cos(beta)};
@@ -214,7 +224,8 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> CoefficientModel::combination(const T* s) co
   }
   for (std::size_t q = 0; q < m; ++q)
     for (int k = 0; k < 3; ++k) c(6 + 3 * static_cast<Eigen::Index>(q) + k) = s[5 + q] * w[k];
-  if (unit_.offset) c(c.size() - 1) = T(1.0);  // the linearized elastic airplane's reference part
+  if (unit_.offset) c(base - 1) = T(1.0);  // the linearized elastic airplane's reference part
+  for (Eigen::Index j = 0; j < unit_.extra; ++j) c(base + j) = s[5 + m + static_cast<std::size_t>(j)];
   return c;
 }
 
@@ -309,6 +320,21 @@ Eigen::VectorXd CoefficientModel::combination(const FlightCondition& fc) const {
   return combination(s.data());
 }
 
+Eigen::MatrixXd CoefficientModel::combination_jacobian(const FlightCondition& fc) const {
+  const auto s = state_of(fc, control_count());
+  constexpr double h = 1e-30;
+  using C = std::complex<double>;
+  Eigen::MatrixXd J;
+  for (std::size_t v = 0; v < s.size(); ++v) {
+    std::vector<C> sc(s.begin(), s.end());
+    sc[v] += C(0.0, h);
+    const Eigen::VectorXcd c = combination(sc.data());
+    if (v == 0) J.resize(c.size(), static_cast<Eigen::Index>(s.size()));
+    J.col(static_cast<Eigen::Index>(v)) = c.imag() / h;
+  }
+  return J;
+}
+
 Eigen::VectorXd CoefficientModel::pressures(const FlightCondition& fc) const {
   return unit_.dcp * combination(fc);
 }
@@ -367,6 +393,60 @@ StabilityResult CoefficientModel::analyse(const FlightCondition& fc) const {
   return r;
 }
 
+Eigen::MatrixXd CoefficientModel::column_derivatives(const FlightCondition& fc, const Eigen::MatrixXd& dcp,
+                                                     const Eigen::MatrixXd& velocity) const {
+  if (dcp.rows() != unit_.dcp.rows()) throw std::logic_error("column_derivatives: columns do not match the panels");
+  const bool vortex = unit_.forces != aero::ForceModel::linear;
+  if (vortex && velocity.cols() != dcp.cols())
+    throw std::logic_error("column_derivatives: vortex forces need the columns' induced velocity");
+  UnitSolutions u = unit_;
+  u.rate.resize(0, 0);
+  u.extra = dcp.cols();
+  u.dcp.conservativeResize(Eigen::NoChange, unit_.dcp.cols() + dcp.cols());
+  u.dcp.rightCols(dcp.cols()) = dcp;
+  if (vortex) {
+    u.velocity.conservativeResize(Eigen::NoChange, unit_.velocity.cols() + dcp.cols());
+    u.velocity.rightCols(dcp.cols()) = velocity;
+  }
+  const CoefficientModel m(ps_, ref_, mach_, cdp_, std::move(u));
+  const auto s = state_of(fc, control_count());
+  Eigen::MatrixXd out(6, dcp.cols());
+  constexpr double h = 1e-30;
+  using C = std::complex<double>;
+  for (Eigen::Index j = 0; j < dcp.cols(); ++j) {
+    std::vector<C> sc(s.begin(), s.end());
+    sc.resize(s.size() + static_cast<std::size_t>(dcp.cols()), C(0.0));
+    sc[s.size() + static_cast<std::size_t>(j)] = C(0.0, h);
+    C o[8];
+    m.evaluate(sc.data(), o);
+    const int map[6] = {0, 1, 3, 4, 5, 6};  // CL CD CY Cl Cm Cn
+    for (int k = 0; k < 6; ++k) out(k, j) = o[map[k]].imag() / h;
+  }
+  return out;
+}
+
+namespace {
+/// Pressure-integration force and moment coefficients (geometry axes, per Sref, moments
+/// about the reference point) to CL CD CY Cl Cm Cn in stability axes at alpha (as evaluate()).
+Eigen::Matrix<double, 6, 1> stability_axes(const Eigen::Vector3d& cf, const Eigen::Vector3d& cm, double alpha,
+                                           const aero::Reference& ref) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  const double clb = -cm(0) / ref.bref, cmb = cm(1) / ref.cref, cnb = -cm(2) / ref.bref;
+  Eigen::Matrix<double, 6, 1> v;
+  v << -cf(0) * sa + cf(2) * ca, cf(0) * ca + cf(2) * sa, cf(1), clb * ca + cnb * sa, cmb, cnb * ca - clb * sa;
+  return v;
+}
+}  // namespace
+
+Eigen::MatrixXd CoefficientModel::pressure_column_derivatives(const FlightCondition& fc, const Eigen::MatrixXd& dcp) const {
+  if (dcp.rows() != unit_.dcp.rows()) throw std::logic_error("pressure_column_derivatives: columns do not match the panels");
+  const aero::ForceMaps maps = aero::build_force_maps(ps_, ref_);
+  const Eigen::MatrixXd f = maps.force * dcp, mo = maps.moment * dcp;
+  Eigen::MatrixXd out(6, dcp.cols());
+  for (Eigen::Index j = 0; j < dcp.cols(); ++j) out.col(j) = stability_axes(f.col(j), mo.col(j), fc.alpha, ref_);
+  return out;
+}
+
 DerivativeTable CoefficientModel::rate_derivatives(const FlightCondition& fc) const {
   if (!rf_.size()) throw std::logic_error("rate_derivatives: the model has no rate aerodynamics");
   const auto s = state_of(fc, control_count());
@@ -378,23 +458,14 @@ DerivativeTable CoefficientModel::rate_derivatives(const FlightCondition& fc) co
   // rate pressures are per unit (dc/dt) L / V (UnitSolutions::rate). dc/ds by complex step.
   constexpr double h = 1e-30;
   using C = std::complex<double>;
-  const double ca = std::cos(fc.alpha), sa = std::sin(fc.alpha);
   for (std::size_t v = 0; v < s.size(); ++v) {
     std::vector<C> sc(s.begin(), s.end());
     sc[v] += C(0.0, h);
     const Eigen::VectorXcd c = combination(sc.data());
     const double len = (v == 1 || v == 2 || v == 4) ? ref_.bref : ref_.cref;
     const Eigen::VectorXd dc = c.imag() / h * (2.0 / len);
-    const Eigen::Vector3d cf = rf_ * dc, cm = rm_ * dc;
     // Stability axes at alpha, as evaluate(): drag along the x stability axis.
-    const double clb = -cm(0) / ref_.bref, cmb = cm(1) / ref_.cref, cnb = -cm(2) / ref_.bref;
-    const Eigen::Index col = static_cast<Eigen::Index>(v);
-    t.value(0, col) = -cf(0) * sa + cf(2) * ca;
-    t.value(1, col) = cf(0) * ca + cf(2) * sa;
-    t.value(2, col) = cf(1);
-    t.value(3, col) = clb * ca + cnb * sa;
-    t.value(4, col) = cmb;
-    t.value(5, col) = cnb * ca - clb * sa;
+    t.value.col(static_cast<Eigen::Index>(v)) = stability_axes(rf_ * dc, rm_ * dc, fc.alpha, ref_);
   }
   return t;
 }

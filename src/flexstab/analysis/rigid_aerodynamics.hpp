@@ -20,6 +20,10 @@
 #include "flexstab/aero/vortex_forces.hpp"
 #include "flexstab/analysis/profile_drag_forces.hpp"
 
+namespace flexstab::aero {
+class RateInfluence;
+}
+
 namespace flexstab::analysis {
 
 /// Attitude, rates and control deflections (radians; rates non-dimensional, stability axes).
@@ -99,6 +103,9 @@ struct UnitSolutions {
   /// A last column that is not driven by the state but always present (weight 1): the
   /// reference part of an elastic airplane linearized about a state (analysis::StaticElastic).
   bool offset = false;
+  /// Trailing columns (after the offset column) weighted by state entries past the
+  /// controls: the elastic modes' pressures of CoefficientModel::column_derivatives.
+  Eigen::Index extra = 0;
   /// Low-frequency rate pressures (aero/rate_influence.hpp): n x k, column j the lifting
   /// pressure per unit (d c_j / dt) L / V, L the geometry's length unit. Empty: the model has
   /// no rate aerodynamics (no Table 4 derivatives).
@@ -128,6 +135,18 @@ class CoefficientModel {
   /// The same airplane at M + h and M - h (h = aero::mach_step(M)), whose central difference
   /// gives the speed derivatives (StabilityResult::speed_derivatives); both or neither.
   void set_speed_models(std::shared_ptr<const CoefficientModel> plus, std::shared_ptr<const CoefficientModel> minus);
+  /// d(CL CD CY Cl Cm Cn)/dw at a condition for pressure columns X (n x m) added to the
+  /// model with weights w, dCp = U c(fc) + X w; 6 x m, stability axes at the condition, by
+  /// the model's own force model and complex step. Vortex forces: `velocity` is the columns'
+  /// induced velocity at the force points (3 P x m, divided by V; ignored with linear forces)
+  /// and the columns bring no onset flow of their own (as control columns).
+  Eigen::MatrixXd column_derivatives(const FlightCondition& fc, const Eigen::MatrixXd& dcp,
+                                     const Eigen::MatrixXd& velocity) const;
+  /// The same by pressure integration alone, as rate_derivatives (for rate pressures).
+  Eigen::MatrixXd pressure_column_derivatives(const FlightCondition& fc, const Eigen::MatrixXd& dcp) const;
+  /// dc/ds at a condition, k x (5 + controls): the unit solutions' weights per unit of each
+  /// state input (alpha beta p q r, controls; rates non-dimensional), by complex step.
+  Eigen::MatrixXd combination_jacobian(const FlightCondition& fc) const;
   /// The combination c(state) of the unit solutions for a condition (dCp = U c).
   Eigen::VectorXd combination(const FlightCondition& fc) const;
 
@@ -189,6 +208,10 @@ class RigidAerodynamics : public CoefficientModel {
                     double cdp = 0.0, const aero::AicOptions& options = {},
                     const aero::AeroCorrections& corrections = {},
                     aero::ForceModel forces = aero::ForceModel::vortex);
+  ~RigidAerodynamics();
+  // The rate operator's solver refers to this object's corrected solver: not movable.
+  RigidAerodynamics(const RigidAerodynamics&) = delete;
+  RigidAerodynamics& operator=(const RigidAerodynamics&) = delete;
 
   const aero::AicSystem& aic() const { return aic_; }
   /// dCp of right-hand sides over every panel, with the corrections (use this, not aic()).
@@ -197,6 +220,11 @@ class RigidAerodynamics : public CoefficientModel {
   /// model built on these solutions needs for vortex forces (StaticElastic's elastic
   /// pressures). Shared among the AIC's ranks.
   Eigen::MatrixXd induced_velocity(const Eigen::MatrixXd& dcp) const;
+  /// The rate pressures R b (aero/rate_influence.hpp: per unit (ds/dt) L / V, L the geometry's
+  /// length unit) of right-hand sides b (n x k) whose steady solutions are `steady` = solve(b):
+  /// the elastic modes' rate aerodynamics. Collective over the AIC's ranks. std::logic_error
+  /// when the model was built without the rate aerodynamics (has_rates()).
+  Eigen::MatrixXd rate_pressures(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& steady) const;
   /// Seconds spent on the rate aerodynamics (kernels, solve; 0 when not built).
   double rate_kernel_seconds() const { return rate_seconds_[0]; }
   double rate_solve_seconds() const { return rate_seconds_[1]; }
@@ -206,6 +234,7 @@ class RigidAerodynamics : public CoefficientModel {
   aero::AicSystem aic_;
   aero::CorrectedSolver solver_;
   std::shared_ptr<const aero::VortexElements> elements_;  ///< vortex forces: the force points
+  std::unique_ptr<const aero::RateInfluence> rate_operator_;  ///< null without rate aerodynamics
 };
 
 }  // namespace flexstab::analysis

@@ -1,5 +1,6 @@
 #include "flexstab/config/structure_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -98,6 +99,65 @@ struct AxisInfo {
 /// A structure made elsewhere: a NASTRAN bulk-data stick model or an external matrix
 /// model (HDF5, docs/input-structure.md), with plate splines carrying the surfaces.
 /// Lengths in these files are taken in the case's units like every other length.
+namespace {
+
+DynamicsInput read_dynamics(const Node& d) {
+  d.only({"modes", "band", "damping", "structural_g", "residual", "truncation"});
+  DynamicsInput out;
+  out.line = d.line();
+  const std::string how = d.one_of({"modes", "band"});
+  const Node m = d[how];
+  out.modes_line = m.line();
+  out.modes_field = m.path;
+  if (how == "band") {
+    if (!m.node.IsSequence() || m.node.size() != 2) m.fail("a band [f_low, f_high] in Hz", m.found());
+    const double lo = m.at(0).number(), hi = m.at(1).number();
+    if (!(lo >= 0.0 && hi > lo)) m.fail("0 <= f_low < f_high (Hz)", fmt::format("[{}, {}]", lo, hi));
+    out.band_hz = std::make_pair(lo, hi);
+  } else if (m.node.IsSequence()) {
+    if (m.node.size() == 0) m.fail("a list of elastic mode numbers (1 = the lowest)", "an empty list");
+    for (std::size_t k = 0; k < m.node.size(); ++k) {
+      const int v = m.at(k).integer();
+      if (v < 1) m.at(k).fail("an elastic mode number >= 1 (1 = the lowest elastic mode)", m.at(k).found());
+      if (std::find(out.numbers.begin(), out.numbers.end(), v) != out.numbers.end())
+        m.at(k).fail("a mode number not already in the list", m.at(k).found());
+      out.numbers.push_back(v);
+    }
+  } else {
+    const int v = m.integer();
+    if (v < 0) m.fail("a number of retained elastic modes >= 0, or a list of mode numbers", m.found());
+    out.count = v;
+  }
+  if (d.has("damping") && d.has("structural_g")) d["structural_g"].fail("either damping or structural_g", "both");
+  if (d.has("structural_g")) {
+    const Node g = d["structural_g"];
+    out.structural_g = g.number();
+    if (*out.structural_g < 0.0) g.fail("a structural damping g >= 0", g.found());
+  } else if (d.has("damping")) {
+    const Node z = d["damping"];
+    auto ratio = [](const Node& n) {
+      const double v = n.number();
+      if (v < 0.0 || v >= 1.0) n.fail("a damping ratio zeta with 0 <= zeta < 1", n.found());
+      return v;
+    };
+    if (z.node.IsSequence()) {
+      const std::size_t want = out.count ? static_cast<std::size_t>(*out.count) : out.numbers.size();
+      if (out.band_hz) z.fail("one damping ratio for a band (the number of its modes is not known in advance)", "a list");
+      if (z.node.size() != want) z.fail(fmt::format("{} damping ratios (one per retained mode)", want), fmt::format("{}", z.node.size()));
+      for (std::size_t k = 0; k < z.node.size(); ++k) out.zeta.push_back(ratio(z.at(k)));
+    } else {
+      out.zeta.push_back(ratio(z));
+    }
+  } else {
+    out.zeta.push_back(0.0);
+  }
+  if (d.has("residual")) out.residual = d["residual"].flag();
+  if (d.has("truncation")) out.truncation = d["truncation"].flag();
+  return out;
+}
+
+}  // namespace
+
 StructureInput read_imported(const Node& top, const core::UnitSystem& u, StructureInput& out) {
   for (const char* k : {"axes", "joints", "masses"})
     if (top.has(k)) top[k].fail("no elastic axes, joints or masses beside an imported model", "both");
@@ -203,9 +263,14 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
 
 StructureInput read_structure(const std::string& file, const YAML::Node& yaml, const core::UnitSystem& u) {
   const Node top{file, yaml, "case.structure"};
-  top.only({"mass", "axes", "joints", "masses", "clamp", "modes", "nastran", "external", "splines"});
+  top.only({"mass", "axes", "joints", "masses", "clamp", "modes", "dynamics", "nastran", "external", "splines"});
   StructureInput out;
   out.line = top.line();
+  if (top.has("modes")) {
+    out.elastic_modes = top["modes"].integer();
+    if (out.elastic_modes < 0) top["modes"].fail("a number of elastic modes >= 0", top["modes"].found());
+  }
+  if (top.has("dynamics")) out.dynamics = read_dynamics(top["dynamics"]);
   if (top.has("nastran") || top.has("external")) return read_imported(top, u, out);
   if (top.has("splines")) top["splines"].fail("no plate splines with elastic axes (each axis carries its surface)", "splines");
   if (top.has("mass")) {
@@ -213,10 +278,6 @@ StructureInput read_structure(const std::string& file, const YAML::Node& yaml, c
     if (m == "consistent") out.mass = structure::MassFormulation::Consistent;
     else if (m == "lumped") out.mass = structure::MassFormulation::LumpedDumbbell;
     else top["mass"].fail("consistent or lumped", top["mass"].found());
-  }
-  if (top.has("modes")) {
-    out.elastic_modes = top["modes"].integer();
-    if (out.elastic_modes < 0) top["modes"].fail("a number of elastic modes >= 0", top["modes"].found());
   }
   const Node axes = top["axes"];
   if (!axes.node.IsSequence() || axes.node.size() == 0) axes.fail("a list of elastic axes", axes.found());

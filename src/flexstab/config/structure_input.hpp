@@ -18,6 +18,25 @@ class Node;
 
 namespace flexstab::config {
 
+/// `dynamics:` of the structure: the residual-elastic dynamic stability
+/// (analysis/residual_elastic.hpp). The retained modes are given one way: the lowest
+/// `count`, the mode numbers `numbers` (1-based among the free-free elastic modes), or the
+/// frequency band `band_hz` (every elastic mode in it). Damping: `zeta` (one value for all,
+/// or one per mode of `numbers` / `count`), or `structural_g` (zeta = g / 2 at each mode's
+/// frequency, the equivalent viscous damping at resonance).
+struct DynamicsInput {
+  std::optional<int> count;
+  std::vector<int> numbers;
+  std::optional<std::pair<double, double>> band_hz;
+  std::vector<double> zeta;
+  std::optional<double> structural_g;
+  bool residual = true;    ///< truncated modes as residual flexibility
+  bool truncation = true;  ///< the truncation study
+  int line = 0;            ///< of `dynamics:`
+  int modes_line = 0;      ///< of the key giving the modes
+  std::string modes_field; ///< its path, for errors
+};
+
 struct StructureInput {
   /// The beam model: the elastic axes written in the case, or a NASTRAN bulk-data stick
   /// model (`nastran: FILE`, whose axes carry no panels: plate splines do).
@@ -38,6 +57,7 @@ struct StructureInput {
   /// Global node of the fixed-free reference (the clamp), -1 when none was given.
   int clamp_node = -1;
   int elastic_modes = 10;  ///< free-free elastic modes written to results.h5 and the XDMF
+  std::optional<DynamicsInput> dynamics;
   int line = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "flexstab/io/case_results.hpp"
 
+#include "flexstab/io/residual_elastic_report.hpp"
+
 
 #include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/core/units.hpp"
@@ -122,6 +124,10 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
             cg.write("root_real", re);
             cg.write("root_imag", im);
           }
+        }
+        if (r.residual_elastic) {
+          auto re = sd.group("residual_elastic");
+          write_residual_elastic(re, *r.residual_elastic);
         }
         if (r.deflection_free_free.size())
           sd.write("deflection_free_free", std::vector<double>(r.deflection_free_free.data(),

@@ -7,6 +7,7 @@
 
 #include "flexstab/aero/forces.hpp"
 #include "flexstab/analysis/flight_analysis.hpp"
+#include "flexstab/analysis/residual_elastic.hpp"
 #include "flexstab/io/hdf5_file.hpp"
 
 namespace flexstab::io {
@@ -26,6 +27,7 @@ struct ConditionResult {
   /// elastic columns at their trimmed states.
   std::vector<analysis::ColumnResult> columns;
   Eigen::VectorXd deflection_free_free, deflection_fixed_free;
+  std::optional<analysis::ResidualElasticResult> residual_elastic;  ///< `structure.dynamics`
 };
 
 /// Writes the geometry and every condition into `file` (results.h5's layout, docs/output.md);

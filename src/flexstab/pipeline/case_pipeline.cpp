@@ -1,6 +1,8 @@
 #include "flexstab/pipeline/case_pipeline.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
+#include <numbers>
 
 #include "flexstab/aero/corrections.hpp"
 #include "flexstab/config/flight_input.hpp"
@@ -76,7 +78,15 @@ std::unique_ptr<FlexibleStructure> structure_stage(const config::StructureInput&
   // the independent node nearest the c.g. (said in the report).
   f->clamp = s.clamp_node >= 0 ? s.clamp_node : structure::node_nearest_cg(f->assembled);
   f->fixed_free = structure::fixed_free_flexibility(f->assembled, f->clamp);
-  f->modes = structure::free_free_modes(f->assembled, s.elastic_modes);
+  // Enough modes for the residual-elastic dynamics too (a band: all of them).
+  int count = s.elastic_modes;
+  if (s.dynamics) {
+    const auto& d = *s.dynamics;
+    if (d.band_hz) count = -1;
+    else if (d.count) count = std::max(count, *d.count);
+    else count = std::max(count, *std::max_element(d.numbers.begin(), d.numbers.end()));
+  }
+  f->modes = structure::free_free_modes(f->assembled, count);
   for (std::size_t a = 0; a < s.axis_surface.size(); ++a) f->loading.push_back({s.axis_surface[a], s.axis_side[a]});
   return f;
 }
@@ -242,7 +252,66 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
     }
   }
   out.elastic = es;
+  if (c_.structure->dynamics && mass && mass->inertia && air->density && air->speed)
+    out.residual_elastic = residual_elastic_stage(s, out.columns[1], *mass, *air, moment_ref);
   return out;
+}
+
+analysis::ResidualElasticOptions CasePipeline::dynamics_options() const {
+  const config::DynamicsInput& d = *c_.structure->dynamics;
+  const auto& modes = flex_->modes;
+  const int ne = modes.elastic_count();
+  analysis::ResidualElasticOptions o;
+  o.residual = d.residual;
+  o.truncation_study = d.truncation;
+  const Eigen::VectorXd hz = modes.elastic_omega() / (2.0 * std::numbers::pi);
+  if (d.band_hz) {
+    for (int k = 0; k < ne; ++k)
+      if (hz(k) >= d.band_hz->first && hz(k) <= d.band_hz->second) o.modes.push_back(k + 1);
+    if (o.modes.empty())
+      throw InputError(c_.file, d.modes_line, d.modes_field, "a band holding at least one elastic mode",
+                       fmt::format("[{}, {}] Hz, with no mode (the elastic modes run from {:.4g} to {:.4g} Hz)",
+                                   d.band_hz->first, d.band_hz->second, ne ? hz(0) : 0.0, ne ? hz(ne - 1) : 0.0));
+  } else if (d.count) {
+    if (*d.count > ne)
+      throw InputError(c_.file, d.modes_line, d.modes_field, fmt::format("at most {} (the model's elastic modes)", ne),
+                       std::to_string(*d.count));
+    for (int k = 1; k <= *d.count; ++k) o.modes.push_back(k);
+  } else {
+    for (int k : d.numbers)
+      if (k > ne)
+        throw InputError(c_.file, d.modes_line, d.modes_field,
+                         fmt::format("elastic mode numbers 1 to {} (the model's elastic modes)", ne),
+                         fmt::format("mode {}, which does not exist", k));
+    o.modes = d.numbers;
+  }
+  for (std::size_t j = 0; j < o.modes.size(); ++j) {
+    if (d.structural_g) o.zeta.push_back(0.5 * *d.structural_g);  // zeta = g / 2 at the mode's own frequency
+    else o.zeta.push_back(d.zeta.size() == 1 ? d.zeta[0] : d.zeta[j]);
+  }
+  return o;
+}
+
+analysis::ResidualElasticResult CasePipeline::residual_elastic_stage(const MachStage& s, const analysis::ColumnResult& se,
+                                                                    const analysis::AirplaneMass& mass,
+                                                                    const analysis::AirData& air,
+                                                                    const Eigen::Vector3d& moment_ref) const {
+  analysis::ResidualElasticInput in;
+  in.rigid = s.rigid.get();
+  in.ops = s.ops.get();
+  in.coupling = &s.coupling;
+  in.modes = &flex_->modes;
+  in.free_free = &flex_->free_free;
+  in.length_scale = c_.units.length;
+  in.moment_reference = moment_ref;
+  in.condition = se.stability.condition;
+  const double L = c_.units.length;
+  const auto& ref = s.rigid->reference();
+  in.geometry = {ref.sref * L * L, ref.cref * L, ref.bref * L};
+  in.mass = analysis::to_stability_axes(analysis::body_inertia(mass), in.condition.alpha);
+  in.flight = {*air.speed, *air.density, se.trim ? se.trim->flight_path : 0.0, 9.80665};
+  in.options = dynamics_options();
+  return analysis::residual_elastic(in);
 }
 
 }  // namespace flexstab::pipeline

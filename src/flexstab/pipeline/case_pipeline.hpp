@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "flexstab/analysis/flight_analysis.hpp"
+#include "flexstab/analysis/residual_elastic.hpp"
 #include "flexstab/analysis/static_elastic.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/structure/normal_modes.hpp"
@@ -46,6 +47,9 @@ struct ConditionAnalysis {
   std::vector<analysis::ColumnResult> columns;  ///< empty: rigid aerodynamics only
   std::optional<analysis::ElasticSummary> elastic;
   Eigen::VectorXd deflection_free_free, deflection_fixed_free;
+  /// `structure.dynamics`: the residual-elastic airplane about the static-elastic
+  /// free-free column's state (needs inertias, density and airspeed).
+  std::optional<analysis::ResidualElasticResult> residual_elastic;
 };
 
 /// Told of every panel set the pipeline builds (its strip-matching notes and paneling
@@ -95,6 +99,13 @@ class CasePipeline {
   const aero::Reference& reference() const { return ref_; }
 
  private:
+  /// The retained modes and damping of `structure.dynamics`; InputError (file, line, field)
+  /// for a mode that does not exist or a band without modes.
+  analysis::ResidualElasticOptions dynamics_options() const;
+  analysis::ResidualElasticResult residual_elastic_stage(const MachStage& s, const analysis::ColumnResult& se,
+                                                         const analysis::AirplaneMass& mass, const analysis::AirData& air,
+                                                         const Eigen::Vector3d& moment_ref) const;
+
   const config::CaseInput& c_;
   aero::AicOptions aopt_;
   PanelListener on_panels_;

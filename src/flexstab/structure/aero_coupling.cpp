@@ -52,7 +52,8 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
 
   const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
   const Eigen::Index full = 6 * static_cast<Eigen::Index>(am.positions.size());
-  Eigen::MatrixXd rot = Eigen::MatrixXd::Zero(3 * n, full), tra = Eigen::MatrixXd::Zero(3 * n, full);
+  Eigen::MatrixXd rot = Eigen::MatrixXd::Zero(3 * n, full), tra = Eigen::MatrixXd::Zero(3 * n, full),
+                  trc = Eigen::MatrixXd::Zero(3 * n, full);
   AeroStructureCoupling out;
   out.panel_axis.assign(ps.size(), -1);
   for (std::size_t s = 0; s < ps.surfaces.size(); ++s)
@@ -80,6 +81,7 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
       for (std::size_t k = 0; k < idx.size(); ++k) {
         rot.middleRows(3 * idx[k], 3) = r.point_rotation(static_cast<int>(k));
         tra.middleRows(3 * idx[k], 3) = t.point_translation(static_cast<int>(k));
+        trc.middleRows(3 * idx[k], 3) = r.point_translation(static_cast<int>(k));
       }
       continue;
     }
@@ -112,11 +114,13 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
         // w_s = n . u of the grid; theta = (dw/dy) ex - (dw/dx) ey at the control point.
         rot.block(3 * idx[k], col, 3, 3) += (ex * ips.dGdy(k, gi) - ey * ips.dGdx(k, gi)) * nn.transpose();
         tra.block(3 * idx[k], col, 3, 3) += nn * ips.G(m + k, gi) * nn.transpose();
+        trc.block(3 * idx[k], col, 3, 3) += nn * ips.G(k, gi) * nn.transpose();
       }
   }
   const Eigen::MatrixXd T = am.expansion();
   out.rotation = rot * T;
   out.translation = tra * T;
+  out.control_translation = trc * T;
   return out;
 }
 
@@ -141,6 +145,23 @@ Eigen::MatrixXd AeroStructureCoupling::incidence(const geometry::PanelSet& ps) c
     B.row(i) = -(k.transpose() * rotation.middleRows(3 * i, 3));
   }
   return B;
+}
+
+Eigen::MatrixXd AeroStructureCoupling::translation_incidence(const geometry::PanelSet& ps) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
+  Eigen::MatrixXd Bt(n, control_translation.cols());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    // NOALBE: the motion of its points, like the free stream and the rotation, stays out.
+    if (ps.surfaces[ps.strips[ps.strip[i]].surface].noalbe) {
+      Bt.row(i).setZero();
+      continue;
+    }
+    // The air relative to a point moving at u' is V w - u', so rhs_i = -(V_rel / V . e_i)
+    // gains (u' / V) . e_i: the sign of the rotation columns, whose points move at Omega x r.
+    const Vec3 e = ps.effective_normal(i);
+    Bt.row(i) = e.transpose() * control_translation.middleRows(3 * i, 3);
+  }
+  return Bt;
 }
 
 Eigen::MatrixXd AeroStructureCoupling::load(const geometry::PanelSet& ps, double scale) const {

@@ -38,6 +38,9 @@ struct AeroStructureCoupling {
   Eigen::MatrixXd rotation;
   /// 3 n x dofs: translation u at each panel's centroid.
   Eigen::MatrixXd translation;
+  /// 3 n x dofs: translation u at each panel's control point (the elastic motion's
+  /// normalwash, translation_incidence).
+  Eigen::MatrixXd control_translation;
   std::vector<int> panel_axis;       ///< spline carrying each panel (axes first, then plates), -1 = rigid
   std::vector<std::string> rigid_surfaces;  ///< surfaces no axis carries
 
@@ -45,6 +48,10 @@ struct AeroStructureCoupling {
   /// effective normal, e_i -> e_i + theta_i x e_i, in the free stream w = x
   /// (rhs_i = -(w . e_i), aero/boundary_conditions.hpp), linearized about the reference.
   Eigen::MatrixXd incidence(const geometry::PanelSet& panels) const;
+  /// n x dofs: d(rhs_i)/d(q' / V), the flow incidence of the structure's velocity q' (m/s,
+  /// rad/s) at the control points, per unit airspeed: rhs_i = (u'_i / V) . e_i (a point
+  /// moving at u' meets the air at V w - u'; the rigid rotation columns' convention).
+  Eigen::MatrixXd translation_incidence(const geometry::PanelSet& panels) const;
   /// dofs x n: the nodal loads (N, N m) of a unit dynamic pressure times dCp:
   /// F_nodes = q * load(...) * dCp, each panel's force A_i dCp_i n_i at its centroid.
   Eigen::MatrixXd load(const geometry::PanelSet& panels, double length_scale) const;

@@ -1,0 +1,279 @@
+// Residual-elastic dynamics (analysis/residual_elastic.hpp) against its defining limits,
+// the validation list: all elastic modes residualized is the quasi-static
+// (static-elastic free-free) airplane to 1e-8; a structure 1e4 times stiffer gives the
+// rigid roots to 1e-4; a vanishing density gives the in-vacuo frequencies with the given
+// damping to 1e-8 (the modal equations of a mass-normalised structure: lambda = -zeta omega
+// +- i omega sqrt(1 - zeta^2)); the roots converge as modes are added, faster with the
+// residual flexibility than without (Craig & Kurdila, Fundamentals of Structural Dynamics,
+// 2006, sec. 14.5: the residual flexibility carries the truncated modes' static part).
+//
+// The airplane: tests/support/airplanes.hpp's wing + T-tail + fin (S 10, c 1, b 10) on a
+// beam structure: wing elastic axes at 40% chord (both halves, joined at the root to the
+// fuselage), a fuselage beam from x = -2 to 5.3 with a nose mass (c.g. near x = 0.3, ahead
+// of the neutral point) and a tail mass; fin and tail ride rigidly with the body axes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "flexstab/analysis/flight_analysis.hpp"
+#include "flexstab/analysis/residual_elastic.hpp"
+#include "flexstab/config/flight_input.hpp"
+#include "flexstab/core/error.hpp"
+#include "flexstab/structure/flexibility.hpp"
+#include "flexstab/structure/mass_properties.hpp"
+#include "tests/support/airplanes.hpp"
+
+using namespace flexstab;
+using structure::Vec3;
+
+namespace {
+
+constexpr double kV = 60.0, kRho = 1.225;
+
+struct FlexibleAirplane {
+  config::AvlGeometry geometry;
+  geometry::PanelSet panels;
+  structure::BeamModel model;
+  structure::AssembledModel assembled;
+  structure::AeroStructureCoupling coupling;
+  std::unique_ptr<analysis::RigidAerodynamics> rigid;
+  std::unique_ptr<analysis::AeroelasticOperators> ops;
+  structure::NormalModes modes;
+  Eigen::MatrixXd free_free;
+  analysis::AirplaneMass mass;
+  Eigen::Vector3d cg;
+};
+
+/// `stiffness` multiplies every EI and GJ; `forces` the force model.
+std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
+                                           aero::ForceModel forces = aero::ForceModel::vortex) {
+  auto a = std::make_unique<FlexibleAirplane>();
+  a->geometry = support::wing_ttail_fin(support::Spanwise::aligned);
+  a->panels = geometry::build_panels(a->geometry);
+  const double dihedral = std::tan(5.0 * std::numbers::pi / 180.0);
+  structure::BeamProperties w;
+  w.EI1 = 4.0e5 * stiffness, w.EI2 = 2.0e7 * stiffness, w.GJ = 1.0e5 * stiffness;
+  w.mass_per_length = 20.0, w.pitch_inertia = 2.0, w.cg_offset = Vec3(0.05, 0, 0);
+  for (int side : {+1, -1}) {
+    structure::ElasticAxis ax;
+    ax.name = side > 0 ? "wing" : "wing (image)";
+    for (int k = 0; k <= 5; ++k) ax.nodes.emplace_back(0.4, side * k, k * dihedral);
+    ax.elements.assign(5, w);
+    a->model.add_axis(ax);
+  }
+  structure::BeamProperties f;
+  f.EI1 = f.EI2 = 5.0e6 * stiffness, f.GJ = 5.0e6 * stiffness;
+  f.mass_per_length = 30.0, f.pitch_inertia = 1.0;
+  structure::ElasticAxis fus;
+  fus.name = "fuselage";
+  for (double x : {-2.0, -1.2, -0.4, 0.4, 1.4, 2.4, 3.4, 4.4, 5.3}) fus.nodes.emplace_back(x, 0.0, 0.0);
+  fus.elements.assign(8, f);
+  a->model.add_axis(fus);
+  a->model.add_joint({2, 3}, {0, 0});
+  a->model.add_joint({2, 3}, {1, 0});
+  a->model.add_mass({2, 0}, 220.0, Vec3::Zero(), 20.0 * structure::Mat3::Identity());
+  a->model.add_mass({2, 8}, 40.0, Vec3::Zero(), 5.0 * structure::Mat3::Identity());
+  a->assembled = structure::assemble(a->model);
+  a->coupling = structure::couple_axes(a->panels, 1.0, a->model, a->assembled, {{"wing", +1}, {"wing", -1}, {"", +1}});
+  const auto mp = structure::mass_properties(a->assembled);
+  a->cg = mp.cg;
+  a->mass = analysis::AirplaneMass{mp.mass, mp.inertia};
+  aero::Reference ref = config::reference_of(a->geometry);
+  ref.point = a->cg;
+  a->rigid = std::make_unique<analysis::RigidAerodynamics>(a->panels, ref, 0.2, 0.0, aero::AicOptions{}, aero::AeroCorrections{},
+                                                           forces);
+  a->ops = std::make_unique<analysis::AeroelasticOperators>(*a->rigid, a->coupling, 1.0);
+  a->modes = structure::free_free_modes(a->assembled, 12);
+  a->free_free = structure::free_free_flexibility(a->assembled);
+  return a;
+}
+
+analysis::FlightCondition condition(const FlexibleAirplane& a) {
+  analysis::FlightCondition fc;
+  fc.alpha = 3.0 * std::numbers::pi / 180.0;
+  fc.delta.assign(a.rigid->control_count(), 0.0);
+  return fc;
+}
+
+analysis::ResidualElasticInput input(const FlexibleAirplane& a, std::vector<int> modes, double zeta = 0.02,
+                                     double rho = kRho) {
+  analysis::ResidualElasticInput in;
+  in.rigid = a.rigid.get();
+  in.ops = a.ops.get();
+  in.coupling = &a.coupling;
+  in.modes = &a.modes;
+  in.free_free = &a.free_free;
+  in.moment_reference = a.cg;
+  in.condition = condition(a);
+  const auto& ref = a.rigid->reference();
+  in.geometry = {ref.sref, ref.cref, ref.bref};
+  in.mass = analysis::to_stability_axes(analysis::body_inertia(a.mass), in.condition.alpha);
+  in.flight = {kV, rho, 0.0, 9.80665};
+  in.options.modes = std::move(modes);
+  in.options.zeta.assign(in.options.modes.size(), zeta);
+  in.options.truncation_study = false;
+  return in;
+}
+
+/// The classical Etkin & Reid dynamics of a coefficient model at the condition; without
+/// speed derivatives when `speed` is false (the elastic columns have none yet).
+analysis::DynamicStabilityResult classical(const analysis::CoefficientModel& m, const analysis::ResidualElasticInput& in,
+                                           bool speed = true) {
+  auto st = m.analyse(in.condition);
+  if (!speed) st.speed_derivatives.reset();
+  analysis::DynamicStabilityInput d;
+  d.geometry = in.geometry;
+  d.mass = in.mass;
+  d.flight = in.flight;
+  d.longitudinal = analysis::longitudinal_derivatives(st);
+  d.lateral = analysis::lateral_derivatives(st);
+  return analysis::dynamic_stability(d);
+}
+
+/// The named mode `name` of a residual-elastic result (its first system holding it).
+const analysis::ResidualElasticRoot* find(const analysis::ResidualElasticResult& r, const std::string& name) {
+  for (const auto& s : r.systems)
+    for (const auto& m : s.named)
+      if (m.mode.name == name) return &m;
+  return nullptr;
+}
+
+const analysis::ModeCharacteristics* find(const analysis::DynamicStabilityResult& r, const std::string& name) {
+  for (const auto* ax : {&r.longitudinal, &r.lateral})
+    for (const auto& m : (*ax)->modes)
+      if (m.name == name) return &m;
+  return nullptr;
+}
+
+const char* kRigidModes[] = {"short period", "phugoid", "Dutch roll", "roll", "spiral"};
+
+}  // namespace
+
+TEST(ResidualElastic, AllModesResidualizedIsTheQuasiStaticAirplane) {
+  // Arrange: no retained mode, every elastic mode in the residual flexibility (G_r = G_ff).
+  const auto a = airplane();
+  const auto in = input(*a, {});
+  const double q = 0.5 * kRho * kV * kV;
+  const analysis::StaticElastic se(*a->ops, a->free_free, q, std::nullopt, {in.condition, a->cg});
+  // Act
+  const auto r = analysis::residual_elastic(in);
+  const auto ref = classical(se.moved(a->cg), in);
+  // Assert: every classical mode, to 1e-8 of its root.
+  ASSERT_EQ(r.systems.size(), 2u);
+  for (const char* name : kRigidModes) {
+    const auto* m = find(r, name);
+    const auto* e = find(ref, name);
+    ASSERT_NE(m, nullptr) << name;
+    ASSERT_NE(e, nullptr) << name;
+    EXPECT_LE(std::abs(m->mode.root - e->root), 1e-8 * std::abs(e->root)) << name;
+    EXPECT_DOUBLE_EQ(m->rigid_energy, 1.0);
+  }
+}
+
+TEST(ResidualElastic, StiffStructureGivesTheRigidRoots) {
+  // Arrange: EI, GJ x 1e4, four modes retained.
+  const auto a = airplane(1e4);
+  const auto in = input(*a, {1, 2, 3, 4});
+  // Act
+  const auto r = analysis::residual_elastic(in);
+  // The rigid airplane without its speed derivatives: the elastic airplanes have none yet
+  // (their M dC/dM and 2 q dC/dq are not computed), and the phugoid moves with them.
+  const auto rigid = classical(*a->rigid, in, false);
+  // Assert
+  for (const char* name : kRigidModes) {
+    const auto* m = find(r, name);
+    const auto* e = find(rigid, name);
+    ASSERT_NE(m, nullptr) << name;
+    ASSERT_NE(e, nullptr) << name;
+    EXPECT_LE(std::abs(m->mode.root - e->root), 1e-4 * std::abs(e->root)) << name;
+  }
+  for (int k = 1; k <= 4; ++k) EXPECT_NE(find(r, "elastic mode " + std::to_string(k)), nullptr) << k;
+}
+
+TEST(ResidualElastic, VanishingDensityGivesTheInVacuoModesWithTheirDamping) {
+  // Arrange: rho 1e-12 kg/m^3, a different damping ratio per mode.
+  const auto a = airplane();
+  auto in = input(*a, {1, 2, 3, 4, 5}, 0.0, 1e-12);
+  in.options.zeta = {0.0, 0.01, 0.02, 0.05, 0.1};
+  // Act
+  const auto r = analysis::residual_elastic(in);
+  // Assert
+  for (std::size_t j = 0; j < 5; ++j) {
+    const int k = static_cast<int>(j) + 1;
+    const auto* m = find(r, "elastic mode " + std::to_string(k));
+    ASSERT_NE(m, nullptr) << k;
+    const double w = a->modes.elastic_omega()(static_cast<Eigen::Index>(j)), z = in.options.zeta[j];
+    const std::complex<double> exact(-z * w, w * std::sqrt(1 - z * z));
+    EXPECT_LE(std::abs(m->mode.root - exact), 1e-8 * w) << k;
+    EXPECT_NEAR(r.frequency_hz[j], w / (2 * std::numbers::pi), 1e-12 * w);
+    EXPECT_GT(m->elastic_energy[j], 1 - 1e-8);
+  }
+}
+
+TEST(ResidualElastic, RootsConvergeAsModesAreAddedFasterWithResidualFlexibility) {
+  // Arrange: the lowest eight modes; the truncation study gives 0..8 retained.
+  const auto a = airplane();
+  auto in = input(*a, {1, 2, 3, 4, 5, 6, 7, 8});
+  in.options.truncation_study = true;
+  // Act
+  const auto r = analysis::residual_elastic(in);
+  // Assert: the short period with k modes against all eight; monotone with the residual
+  // flexibility, and never worse than the plain truncation.
+  auto root = [&](int k, bool residual) {
+    for (const auto& row : r.truncation)
+      if (row.retained == k && row.residual == residual)
+        for (const auto& [name, l] : row.roots)
+          if (name == "short period") return l;
+    ADD_FAILURE() << "no short period with " << k << " modes, residual " << residual;
+    return std::complex<double>(0);
+  };
+  ASSERT_EQ(r.truncation.size(), 18u);
+  const auto exact = find(r, "short period")->mode.root;
+  double last = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 8; ++k) {
+    const double with = std::abs(root(k, true) - exact), without = std::abs(root(k, false) - exact);
+    EXPECT_LE(with, last * (1 + 1e-6) + 1e-12 * std::abs(exact)) << k;
+    EXPECT_LE(with, without + 1e-12 * std::abs(exact)) << k;
+    last = with;
+  }
+  // The elastic airplane differs from the quasi-static one (the study shows something).
+  EXPECT_GT(std::abs(root(0, false) - exact), 1e-3 * std::abs(exact));
+}
+
+TEST(ResidualElastic, SymmetricAirplaneSplitsIntoTwoSystemsEachModeInOne) {
+  const auto a = airplane();
+  const auto r = analysis::residual_elastic(input(*a, {1, 2, 3, 4, 5, 6}));
+  ASSERT_EQ(r.systems.size(), 2u);
+  EXPECT_EQ(r.systems[0].name, "longitudinal");
+  EXPECT_EQ(r.systems[1].name, "lateral-directional");
+  std::vector<int> all;
+  for (const auto& s : r.systems) {
+    EXPECT_EQ(static_cast<std::size_t>(s.A.rows()), 4 + 2 * s.modes.size());
+    all.insert(all.end(), s.modes.begin(), s.modes.end());
+  }
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(all, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  // Both axes hold elastic modes (a symmetric structure has both kinds among six).
+  EXPECT_FALSE(r.systems[0].modes.empty());
+  EXPECT_FALSE(r.systems[1].modes.empty());
+}
+
+TEST(ResidualElastic, LinearForcesAllModesResidualizedIsTheQuasiStaticAirplane) {
+  const auto a = airplane(1.0, aero::ForceModel::linear);
+  const auto in = input(*a, {});
+  const analysis::StaticElastic se(*a->ops, a->free_free, 0.5 * kRho * kV * kV);
+  const auto r = analysis::residual_elastic(in);
+  const auto ref = classical(se.moved(a->cg), in);
+  for (const char* name : kRigidModes)
+    EXPECT_LE(std::abs(find(r, name)->mode.root - find(ref, name)->root), 1e-8 * std::abs(find(ref, name)->root)) << name;
+}
+
+TEST(ResidualElastic, RefusesAModeThatDoesNotExistAndNegativeDamping) {
+  const auto a = airplane();
+  EXPECT_THROW(analysis::residual_elastic(input(*a, {13})), AnalysisError);
+  EXPECT_THROW(analysis::residual_elastic(input(*a, {0})), AnalysisError);
+  EXPECT_THROW(analysis::residual_elastic(input(*a, {1, 1})), AnalysisError);
+  EXPECT_THROW(analysis::residual_elastic(input(*a, {1, 2}, -0.01)), AnalysisError);
+}
