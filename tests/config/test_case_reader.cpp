@@ -418,3 +418,48 @@ TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) 
     EXPECT_NE(m.find("OP4 files hold matrices only"), std::string::npos) << m;
   }
 }
+
+namespace {
+/// kInline with an elastic wing axis and `dynamics` (line 23) as given.
+std::string with_dynamics(const std::string& dynamics) {
+  return replace(kInline, "conditions:", R"(structure:
+  axes:
+    - name: wing
+      surface: wing
+      mirror: true
+      points: [[0.4, 0, 0], [0.4, 2, 0]]
+      segments:
+        - {elements: 4, EI: 1.0e5, EI_inplane: 1.0e6, GJ: 5.0e4, mass_per_length: 10, pitch_inertia: 1}
+  )" + dynamics + "\nconditions:");
+}
+}  // namespace
+
+TEST(CaseReader, StructureDynamicsIsReadInEachForm) {
+  const auto a = config::read_case(write_case("dyn-a.yaml", with_dynamics("dynamics: {modes: 3, damping: 0.02}")));
+  ASSERT_TRUE(a.structure && a.structure->dynamics);
+  EXPECT_EQ(a.structure->dynamics->count, 3);
+  EXPECT_EQ(a.structure->dynamics->zeta, (std::vector<double>{0.02}));
+  EXPECT_TRUE(a.structure->dynamics->residual);
+  const auto b = config::read_case(
+      write_case("dyn-b.yaml", with_dynamics("dynamics: {modes: [1, 4], damping: [0.01, 0.03], residual: false}")));
+  EXPECT_EQ(b.structure->dynamics->numbers, (std::vector<int>{1, 4}));
+  EXPECT_EQ(b.structure->dynamics->zeta, (std::vector<double>{0.01, 0.03}));
+  EXPECT_FALSE(b.structure->dynamics->residual);
+  const auto c = config::read_case(write_case("dyn-c.yaml", with_dynamics("dynamics: {band: [0.5, 20], structural_g: 0.04}")));
+  EXPECT_EQ(c.structure->dynamics->band_hz, std::make_pair(0.5, 20.0));
+  EXPECT_EQ(c.structure->dynamics->structural_g, 0.04);
+}
+
+TEST(CaseReader, BadStructureDynamicsNamesTheField) {
+  expect_error(with_dynamics("dynamics: {modes: [1, 0]}"), "case.structure.dynamics.modes[1]", 23);
+  expect_error(with_dynamics("dynamics: {modes: [1, 1]}"), "case.structure.dynamics.modes[1]", 23);
+  expect_error(with_dynamics("dynamics: {modes: []}"), "case.structure.dynamics.modes", 23);
+  expect_error(with_dynamics("dynamics: {modes: 2, damping: -0.1}"), "case.structure.dynamics.damping", 23);
+  expect_error(with_dynamics("dynamics: {modes: [1, 2], damping: [0.01]}"), "case.structure.dynamics.damping", 23);
+  expect_error(with_dynamics("dynamics: {band: [5, 1]}"), "case.structure.dynamics.band", 23);
+  expect_error(with_dynamics("dynamics: {modes: 2, band: [1, 5]}"), "case.structure.dynamics", 23);
+  expect_error(with_dynamics("dynamics: {modes: 2, damping: 0.02, structural_g: 0.04}"),
+               "case.structure.dynamics.structural_g", 23);
+  expect_error(with_dynamics("dynamics: {modes: 2, structural_g: -0.04}"), "case.structure.dynamics.structural_g", 23);
+  expect_error(with_dynamics("dynamics: {modes: 2, zeta: 0.02}"), "case.structure.dynamics.zeta", 23);
+}

@@ -5,12 +5,17 @@
 // elliptic wing against lifting-line theory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
+#include "flexstab/core/error.hpp"
 #include "flexstab/geometry/panel_set.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 #include "flexstab/structure/flexibility.hpp"
@@ -18,6 +23,7 @@
 #include "tests/support/wings.hpp"
 
 using namespace flexstab;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -153,4 +159,63 @@ TEST(CasePipeline, ReleasedMachStageIsRebuiltAndTheStructureKept) {
   EXPECT_EQ(built, 2);
   EXPECT_EQ(p.structure(), flex);
   EXPECT_EQ(again, cl);
+}
+
+// structure.dynamics: the residual-elastic airplane comes with the condition, its
+// quasi-static limit is the static-elastic free-free column (docs/theory.md), and a mode
+// that does not exist or a band without modes is an input error naming the case's line.
+TEST(CasePipeline, ResidualElasticDynamicsComeWithTheCondition) {
+  auto c = transport();
+  c.structure->dynamics->count = 2;
+  c.structure->dynamics->truncation = true;
+  pipeline::CasePipeline p(c, nullptr);
+  const auto ca = p.analyse(c.conditions.front());
+  ASSERT_TRUE(ca.residual_elastic);
+  const auto& r = *ca.residual_elastic;
+  EXPECT_EQ(r.modes, (std::vector<int>{1, 2}));
+  // The study's k = 0 with residual flexibility is the quasi-static column's short period.
+  const auto& se = ca.columns.at(1);
+  ASSERT_EQ(se.name, "SE free-free");
+  std::complex<double> qs, k0;
+  for (const auto& m : se.dynamics->longitudinal->modes)
+    if (m.name == "short period") qs = m.root;
+  for (const auto& row : r.truncation)
+    if (row.retained == 0 && row.residual)
+      for (const auto& [name, l] : row.roots)
+        if (name == "short period") k0 = l;
+  EXPECT_LE(std::abs(qs - k0), 1e-8 * std::abs(qs));
+}
+
+TEST(CasePipeline, ResidualElasticModeThatDoesNotExistOrEmptyBandIsAnInputError) {
+  // The shipped case with its `dynamics:` line replaced (a copy beside its geometry).
+  const fs::path src = fs::path(FLEXSTAB_SOURCE_DIR) / "examples/transport";
+  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-dynamics";
+  fs::create_directories(dir);
+  fs::copy_file(src / "transport.avl", dir / "transport.avl", fs::copy_options::overwrite_existing);
+  std::ifstream in(src / "flexible.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string line = "dynamics: {modes: 6, damping: 0.02}";
+  const auto at = text.find(line);
+  ASSERT_NE(at, std::string::npos);
+  const int line_no = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const std::pair<const char*, const char*> variants[] = {
+      {"dynamics: {modes: [1, 9999], damping: 0.02}", "does not exist"},
+      {"dynamics: {band: [0.1, 3.0], damping: 0.02}", "no mode"}};  // below the first elastic mode (3.7 Hz)
+  for (const auto& [dyn, says] : variants) {
+    std::string t = text;
+    t.replace(at, line.size(), dyn);
+    std::ofstream(dir / "case.yaml") << t;
+    auto c = config::read_case((dir / "case.yaml").string());
+    c.refine = 0.5;
+    pipeline::CasePipeline p(c, nullptr);
+    try {
+      p.analyse(c.conditions.front());
+      FAIL() << "no error for " << dyn;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(e.line(), line_no) << m;
+      EXPECT_NE(m.find(std::string("case.structure.dynamics.") + (says[0] == 'd' ? "modes" : "band")), std::string::npos) << m;
+      EXPECT_NE(m.find(says), std::string::npos) << m;
+    }
+  }
 }

@@ -90,6 +90,36 @@ TEST(AeroCoupling, RigidBodyMotionMovesEveryCarriedCentroidRigidly) {
   EXPECT_LT(worst, 1e-14);
 }
 
+// The elastic motion's normalwash (translation_incidence, the residual-elastic modes'
+// velocity columns) on a rigid-body velocity is the flight mechanics' own: a rigid rotation
+// rate Omega about the reference point gives the unit rotation right-hand side (per Omega/V,
+// geometry lengths: the structure's metres divided by the scale), a translation velocity
+// along k the opposite of the wind component k. Exact on the carried panels (the beam
+// spline moves them rigidly), 0 on the rigid tail.
+TEST(AeroCoupling, NormalwashOfARigidVelocityIsTheRotationAndWindColumns) {
+  // Arrange
+  const Fixture f;
+  aero::Reference ref = config::reference_of(f.g);
+  ref.point = Eigen::Vector3d(0.7, 0.0, 0.2);
+  const Eigen::MatrixXd R = structure::rigid_body_modes(f.am, ref.point * Fixture::scale);
+  // Act
+  const Eigen::MatrixXd rhs = f.c.translation_incidence(f.ps) * R;
+  // Assert
+  const Eigen::MatrixXd unit = aero::unit_right_hand_sides(f.ps, ref).columns;
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < f.ps.size(); ++i)
+    for (int k = 0; k < 6; ++k) {
+      const Eigen::Index r = static_cast<Eigen::Index>(i);
+      const double expected = f.c.panel_axis[i] < 0 ? 0.0
+                              : k < 3            ? -unit(r, aero::UnitRhs::wind + k)
+                                                 : Fixture::scale * unit(r, aero::UnitRhs::rotation + k - 3);
+      worst = std::max(worst, std::abs(rhs(r, k) - expected));
+      scale = std::max(scale, std::abs(expected));
+    }
+  EXPECT_GT(scale, 0.5);
+  EXPECT_LT(worst, 1e-13 * scale);
+}
+
 TEST(AeroCoupling, LoadTransferConservesTotalForceAndMoment) {
   // Arrange: an arbitrary pressure distribution.
   const Fixture f;
@@ -161,6 +191,19 @@ TEST(AeroCoupling, PlateSplineTurnsARigidPitchIntoAnAngleOfAttack) {
   const Eigen::VectorXd alpha = aero::unit_right_hand_sides(f.ps, config::reference_of(f.g)).columns.col(2);
   EXPECT_LT((rhs - alpha).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_TRUE(f.c.rigid_surfaces.empty());
+}
+
+TEST(AeroCoupling, PlateSplineNormalwashOfARigidPitchRateIsThePitchRateColumn) {
+  // The plate spline carries the normal deflection, linear for a rigid pitch (exact), and
+  // the flat wing's effective normal is the plate's: the pitch-rate column, exactly.
+  const PlateFixture f;
+  const Eigen::VectorXd pitch = structure::rigid_body_modes(f.am).col(4);
+  const Eigen::VectorXd rhs = f.c.translation_incidence(f.ps) * pitch;
+  aero::Reference ref = config::reference_of(f.g);
+  ref.point.setZero();
+  const Eigen::VectorXd q = aero::unit_right_hand_sides(f.ps, ref).columns.col(aero::UnitRhs::rotation + 1);
+  EXPECT_GT(q.cwiseAbs().maxCoeff(), 0.5);
+  EXPECT_LT((rhs - q).cwiseAbs().maxCoeff(), 1e-10 * q.cwiseAbs().maxCoeff());
 }
 
 TEST(AeroCoupling, PlateSplineLoadsConserveLiftAndItsMoments) {
