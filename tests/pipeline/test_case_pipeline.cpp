@@ -13,6 +13,8 @@
 #include <iterator>
 #include <map>
 
+#include <fmt/format.h>
+
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
@@ -218,4 +220,48 @@ TEST(CasePipeline, ResidualElasticModeThatDoesNotExistOrEmptyBandIsAnInputError)
       EXPECT_NE(m.find(says), std::string::npos) << m;
     }
   }
+}
+
+// Units: the same airplane written in feet and slugs trims and flies as in SI (the
+// reference's dimensional uses, q S, mu = 2 m / (rho S c), q c/2V and the dynamics, take
+// the geometry's length unit: the fix of a trim that used ft^2 with Pa).
+TEST(CasePipeline, SameAirplaneInFeetAndSlugsTrimsAndFliesAsInSi) {
+  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-units";
+  fs::create_directories(dir);
+  auto write = [&](bool feet) {
+    const double L = feet ? 0.3048 : 1.0, M = feet ? 14.593902937206364 : 1.0;
+    auto l = [&](double x) { return fmt::format("{:.17g}", x / L); };
+    std::string t = "title: units\nunits: " + std::string(feet ? "ft-slug" : "SI") + "\n";
+    t += "geometry:\n  sref: " + fmt::format("{:.17g}", 10.0 / (L * L)) + "\n  cref: " + l(1.0) + "\n  bref: " + l(10.0) +
+         "\n  ref: [" + l(0.25) + ", 0, 0]\n  surfaces:\n";
+    t += "    - {name: wing, nchord: 4, yduplicate: 0.0, sections: [{xle: [0, 0, 0], chord: " + l(1.0) +
+         ", nspan: 8}, {xle: [0, " + l(5.0) + ", 0], chord: " + l(1.0) + "}]}\n";
+    t += "    - {name: tail, nchord: 4, yduplicate: 0.0, sections: [{xle: [" + l(4.0) + ", 0, 0], chord: " + l(0.8) +
+         ", nspan: 4, controls: [{name: elevator, xhinge: 0.7}]}, {xle: [" + l(4.0) + ", " + l(1.5) + ", 0], chord: " +
+         l(0.8) + ", controls: [{name: elevator, xhinge: 0.7}]}]}\n";
+    t += "mass: {mass: " + fmt::format("{:.17g}", 600.0 / M) + ", cg: [" + l(0.3) + ", 0, 0], inertia: {Ixx: " +
+         fmt::format("{:.17g}", 2000.0 / (M * L * L)) + ", Iyy: " + fmt::format("{:.17g}", 1500.0 / (M * L * L)) +
+         ", Izz: " + fmt::format("{:.17g}", 3300.0 / (M * L * L)) + ", Ixz: 0}}\n";
+    t += "conditions:\n  - {name: c, mach: 0.2, altitude: " + l(1000.0) + ", trim: {pitch_control: elevator, load_factor: 1.5}}\n";
+    const fs::path p = dir / (feet ? "ft.yaml" : "si.yaml");
+    std::ofstream(p) << t;
+    return config::read_case(p.string());
+  };
+  const auto si = write(false), ft = write(true);
+  pipeline::CasePipeline a(si, nullptr), b(ft, nullptr);
+  const auto ra = a.analyse(si.conditions.front()), rb = b.analyse(ft.conditions.front());
+  const auto& ca = ra.columns.at(0);
+  const auto& cb = rb.columns.at(0);
+  EXPECT_NEAR(cb.stability.condition.alpha, ca.stability.condition.alpha, 1e-9);
+  EXPECT_NEAR(cb.stability.coefficients.CL, ca.stability.coefficients.CL, 1e-9);
+  EXPECT_GT(ca.stability.coefficients.CL, 0.3);  // 1.5 g: C_L = n W / (q S)
+  EXPECT_NEAR(*cb.statics.maneuver_margin, *ca.statics.maneuver_margin, 1e-9);
+  EXPECT_NEAR(*cb.statics.elevator_per_g, *ca.statics.elevator_per_g, 1e-9);
+  EXPECT_NEAR(*cb.statics.elevator_per_speed, *ca.statics.elevator_per_speed, 1e-9);
+  // Roots to 1e-5 (the phugoid's, 0.075/s, moves by 2e-6 of itself between the two inputs:
+  // the trims converge to 1e-10 and the phugoid amplifies it; the bug was a factor 10.8).
+  ASSERT_TRUE(ca.dynamics && cb.dynamics);
+  for (std::size_t k = 0; k < ca.dynamics->longitudinal->roots.size(); ++k)
+    EXPECT_LE(std::abs(cb.dynamics->longitudinal->roots[k] - ca.dynamics->longitudinal->roots[k]),
+              1e-5 * std::abs(ca.dynamics->longitudinal->roots[k]));
 }

@@ -14,9 +14,16 @@
 
 namespace flexstab::aero {
 
+/// Reference area, chord, span and moment point in the geometry's length unit (what the
+/// non-dimensional coefficients use), and that unit in metres: every dimensional use (q S,
+/// mu = 2 m / (rho S c), q c / 2V, the dynamics) takes area(), chord(), span(), SI.
 struct Reference {
   double sref = 1, cref = 1, bref = 1;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double length_unit = 1;  ///< m per geometry length unit (core::UnitSystem::length)
+  double area() const { return sref * length_unit * length_unit; }  ///< m^2
+  double chord() const { return cref * length_unit; }               ///< m
+  double span() const { return bref * length_unit; }                ///< m
 };
 
 /// Unit right-hand sides, one column each, over every panel (rows of a NOALBE surface's

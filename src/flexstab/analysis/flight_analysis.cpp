@@ -167,14 +167,14 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
   if (can_trim && mass->inertia && air->density) {
     const auto& ref = m.reference();
     DynamicStabilityInput dyn;
-    dyn.geometry = {ref.sref, ref.cref, ref.bref};
+    dyn.geometry = {ref.area(), ref.chord(), ref.span()};
     dyn.mass = to_stability_axes(body_inertia(*mass), fc.alpha);
     dyn.flight = {*air->speed, *air->density, target.flight_path, g};
     dyn.longitudinal = longitudinal_derivatives(r.stability);
     dyn.lateral = lateral_derivatives(r.stability);
     r.dynamics = dynamic_stability(dyn);
     if (r.stability.rate_derivatives)
-      for (const auto& w : reduced_frequency_warnings(*r.dynamics, ref.cref, *air->speed))
+      for (const auto& w : reduced_frequency_warnings(*r.dynamics, ref.chord(), *air->speed))
         r.notes.push_back("warning: " + w);
     if (r.stability.rate_derivatives)
       r.notes.push_back(std::string("dynamics with the alpha-dot derivatives of the low-frequency aerodynamics "

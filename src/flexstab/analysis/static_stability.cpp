@@ -18,7 +18,7 @@ StaticStability static_stability(const CoefficientModel& m, const TrimTarget& t,
   out.static_margin = sm;
   out.neutral_point = ref.point.x() + sm * ref.cref;
   if (mass > 0 && rho > 0) {
-    const double mu = 2.0 * mass / (rho * ref.sref * ref.cref);
+    const double mu = 2.0 * mass / (rho * ref.area() * ref.chord());
     out.maneuver_margin = sm - cmq / (2.0 * mu);
     out.maneuver_point = ref.point.x() + *out.maneuver_margin * ref.cref;
   }
@@ -27,9 +27,9 @@ StaticStability static_stability(const CoefficientModel& m, const TrimTarget& t,
   const double cld = d.get("CL", control), cmd = d.get("Cm", control);
   const double det = cla * cmd - cld * cma;
   if (!(std::abs(det) > 1e-9 * (std::abs(cla) + std::abs(cld)) * (std::abs(cma) + std::abs(cmd)))) return out;
-  const double V = t.speed, cw = t.weight * std::cos(t.flight_path) / (t.dynamic_pressure * ref.sref);
+  const double V = t.speed, cw = t.weight * std::cos(t.flight_path) / (t.dynamic_pressure * ref.area());
   // d/dn of the pull-up equations: right-hand sides (C_W - C_L_q dq^/dn, -C_m_q dq^/dn).
-  const double dqhat = t.g * ref.cref / (2.0 * V * V);
+  const double dqhat = t.g * ref.chord() / (2.0 * V * V);
   const double r1 = cw - clq * dqhat, r2 = -cmq * dqhat;
   out.alpha_per_g = (cmd * r1 - cld * r2) / det;
   out.elevator_per_g = (cla * r2 - cma * r1) / det;

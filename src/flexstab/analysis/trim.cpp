@@ -25,17 +25,17 @@ void check_target(const TrimTarget& t) {
 }
 
 double required_cl(const CoefficientModel& m, const TrimTarget& t) {
-  return t.load_factor * t.weight * std::cos(t.flight_path) * std::cos(t.bank) / (t.dynamic_pressure * m.reference().sref);
+  return t.load_factor * t.weight * std::cos(t.flight_path) * std::cos(t.bank) / (t.dynamic_pressure * m.reference().area());
 }
 double required_cy(const CoefficientModel& m, const TrimTarget& t) {
-  return -t.weight * std::cos(t.flight_path) * std::sin(t.bank) / (t.dynamic_pressure * m.reference().sref);
+  return -t.weight * std::cos(t.flight_path) * std::sin(t.bank) / (t.dynamic_pressure * m.reference().area());
 }
 double required_cn(const CoefficientModel& m, const TrimTarget& t) {
-  return -t.yawing_moment / (t.dynamic_pressure * m.reference().sref * m.reference().bref);
+  return -t.yawing_moment / (t.dynamic_pressure * m.reference().area() * m.reference().span());
 }
 
 double pullup_qhat(const CoefficientModel& m, const TrimTarget& t) {
-  return (t.load_factor - 1.0) * t.g * m.reference().cref / (2.0 * t.speed * t.speed);
+  return (t.load_factor - 1.0) * t.g * m.reference().chord() / (2.0 * t.speed * t.speed);
 }
 
 TrimResult finish(const CoefficientModel& m, const TrimTarget& t, const FlightCondition& fc, int it) {
@@ -48,7 +48,7 @@ TrimResult finish(const CoefficientModel& m, const TrimTarget& t, const FlightCo
   r.side_residual = r.coefficients.CY - required_cy(m, t);
   r.roll_residual = r.coefficients.Cl;
   r.yaw_residual = r.coefficients.Cn - required_cn(m, t);
-  r.thrust = r.coefficients.CD * t.dynamic_pressure * m.reference().sref + t.weight * std::sin(t.flight_path);
+  r.thrust = r.coefficients.CD * t.dynamic_pressure * m.reference().area() + t.weight * std::sin(t.flight_path);
   r.flight_path = t.flight_path;
   r.iterations = it;
   return r;
@@ -167,7 +167,7 @@ TrimResult trim_symmetric(const CoefficientModel& m, const TrimTarget& target, c
     if (t.thrust) {
       // The path angle that the given thrust holds against this drag (fixed point: the
       // drag changes little with gamma through cos(gamma) in the lift).
-      const double drag = m.coefficients(fc).CD * t.dynamic_pressure * m.reference().sref;
+      const double drag = m.coefficients(fc).CD * t.dynamic_pressure * m.reference().area();
       const double s = (*t.thrust - drag) / t.weight;
       if (!(std::abs(s) < 1.0))
         throw AnalysisError(fmt::format("untrimmable: the thrust equation cannot be met: thrust {:.6g} N against drag "

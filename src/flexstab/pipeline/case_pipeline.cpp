@@ -104,6 +104,7 @@ CaseMass mass_stage(const config::CaseInput& c, const FlexibleStructure* flex) {
   }
   out.reference = config::reference_of(c.geometry);
   if (cg) out.reference.point = *cg / c.units.length;
+  out.reference.length_unit = c.units.length;
   return out;
 }
 
@@ -305,9 +306,8 @@ analysis::ResidualElasticResult CasePipeline::residual_elastic_stage(const MachS
   in.length_scale = c_.units.length;
   in.moment_reference = moment_ref;
   in.condition = se.stability.condition;
-  const double L = c_.units.length;
   const auto& ref = s.rigid->reference();
-  in.geometry = {ref.sref * L * L, ref.cref * L, ref.bref * L};
+  in.geometry = {ref.area(), ref.chord(), ref.span()};
   in.mass = analysis::to_stability_axes(analysis::body_inertia(mass), in.condition.alpha);
   in.flight = {*air.speed, *air.density, se.trim ? se.trim->flight_path : 0.0, 9.80665};
   in.options = dynamics_options();
