@@ -19,6 +19,8 @@
 
 #include "flexstab/analysis/flight_analysis.hpp"
 #include "flexstab/analysis/residual_elastic.hpp"
+#include "flexstab/analysis/static_stability.hpp"
+#include "flexstab/analysis/trim.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/structure/flexibility.hpp"
@@ -48,7 +50,7 @@ struct FlexibleAirplane {
 
 /// `stiffness` multiplies every EI and GJ; `forces` the force model.
 std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
-                                           aero::ForceModel forces = aero::ForceModel::vortex) {
+                                           aero::ForceModel forces = aero::ForceModel::vortex, double mach = 0.2) {
   auto a = std::make_unique<FlexibleAirplane>();
   a->geometry = support::wing_ttail_fin(support::Spanwise::aligned);
   a->panels = geometry::build_panels(a->geometry);
@@ -82,7 +84,7 @@ std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
   a->mass = analysis::AirplaneMass{mp.mass, mp.inertia};
   aero::Reference ref = config::reference_of(a->geometry);
   ref.point = a->cg;
-  a->rigid = std::make_unique<analysis::RigidAerodynamics>(a->panels, ref, 0.2, 0.0, aero::AicOptions{}, aero::AeroCorrections{},
+  a->rigid = std::make_unique<analysis::RigidAerodynamics>(a->panels, ref, mach, 0.0, aero::AicOptions{}, aero::AeroCorrections{},
                                                            forces);
   a->ops = std::make_unique<analysis::AeroelasticOperators>(*a->rigid, a->coupling, 1.0);
   a->modes = structure::free_free_modes(a->assembled, 12);
@@ -117,12 +119,9 @@ analysis::ResidualElasticInput input(const FlexibleAirplane& a, std::vector<int>
   return in;
 }
 
-/// The classical Etkin & Reid dynamics of a coefficient model at the condition; without
-/// speed derivatives when `speed` is false (the elastic columns have none yet).
-analysis::DynamicStabilityResult classical(const analysis::CoefficientModel& m, const analysis::ResidualElasticInput& in,
-                                           bool speed = true) {
-  auto st = m.analyse(in.condition);
-  if (!speed) st.speed_derivatives.reset();
+/// The classical Etkin & Reid dynamics of a coefficient model at the condition.
+analysis::DynamicStabilityResult classical(const analysis::CoefficientModel& m, const analysis::ResidualElasticInput& in) {
+  const auto st = m.analyse(in.condition);
   analysis::DynamicStabilityInput d;
   d.geometry = in.geometry;
   d.mass = in.mass;
@@ -178,9 +177,9 @@ TEST(ResidualElastic, StiffStructureGivesTheRigidRoots) {
   const auto in = input(*a, {1, 2, 3, 4});
   // Act
   const auto r = analysis::residual_elastic(in);
-  // The rigid airplane without its speed derivatives: the elastic airplanes have none yet
-  // (their M dC/dM and 2 q dC/dq are not computed), and the phugoid moves with them.
-  const auto rigid = classical(*a->rigid, in, false);
+  // The rigid airplane with its speed derivatives (M dC/dM; the stiff airplane's 2 q dC/dq
+  // vanishes with its flexibility).
+  const auto rigid = classical(*a->rigid, in);
   // Assert
   for (const char* name : kRigidModes) {
     const auto* m = find(r, name);
@@ -276,4 +275,44 @@ TEST(ResidualElastic, RefusesAModeThatDoesNotExistAndNegativeDamping) {
   EXPECT_THROW(analysis::residual_elastic(input(*a, {0})), AnalysisError);
   EXPECT_THROW(analysis::residual_elastic(input(*a, {1, 1})), AnalysisError);
   EXPECT_THROW(analysis::residual_elastic(input(*a, {1, 2}, -0.01)), AnalysisError);
+}
+
+// Speed stability of the elastic airplane (d delta_e / dV at 1 g, constant density) with the
+// elastic speed derivatives M dC/dM + 2 q dC/dq (static_elastic.hpp) against the slope of
+// full trims at V +- 0.5 m/s, each airplane built at its own Mach number (sound speed 300
+// m/s) and dynamic pressure: a new AIC and static-elastic free-free airplane per speed.
+// Linear forces (the speed tangent is then exact); 0.2% as the rigid test in test_trim.
+TEST(ElasticAirplane, SpeedStabilityEqualsTheSlopeOfTrimsAtTheirMachAndDynamicPressure) {
+  const double V0 = kV, dV = 0.5, a_sound = 300.0;
+  struct Trimmed {
+    analysis::TrimResult trim;
+    analysis::TrimTarget target;
+    std::optional<analysis::CoefficientModel> model;
+  };
+  std::unique_ptr<FlexibleAirplane> keep[3];
+  auto trim_at = [&](int i, double V) {
+    keep[i] = airplane(1.0, aero::ForceModel::linear, V / a_sound);
+    const auto& a = *keep[i];
+    Trimmed t;
+    t.target.weight = a.mass.mass * 9.80665;
+    t.target.speed = V;
+    t.target.dynamic_pressure = 0.5 * kRho * V * V;
+    const auto& names = a.panels.control_names;
+    t.target.pitch_control = static_cast<std::size_t>(std::find(names.begin(), names.end(), "elevator") - names.begin());
+    t.model.emplace(analysis::StaticElastic(*a.ops, a.free_free, t.target.dynamic_pressure).moved(a.cg));
+    t.trim = analysis::trim_symmetric(*t.model, t.target, {});
+    return t;
+  };
+  const Trimmed lo = trim_at(0, V0 - dV), mid = trim_at(1, V0), hi = trim_at(2, V0 + dV);
+  const std::size_t e = *mid.target.pitch_control;
+  const auto s = analysis::static_stability(*mid.model, mid.target, mid.trim, keep[1]->mass.mass, kRho);
+  const double fd = (hi.trim.condition.delta[e] - lo.trim.condition.delta[e]) / (2 * dV);
+  ASSERT_TRUE(s.elevator_per_speed);
+  EXPECT_NEAR(*s.elevator_per_speed, fd, 2e-3 * std::abs(fd));
+  // Without the elastic part of the speed derivatives (the rigid airplane's M dC/dM with the
+  // elastic airplane's other derivatives) the answer is visibly different.
+  analysis::CoefficientModel rigid_speed = *mid.model;
+  rigid_speed.set_speed_models(nullptr, nullptr);
+  const auto s_none = analysis::static_stability(rigid_speed, mid.target, mid.trim, keep[1]->mass.mass, kRho);
+  EXPECT_GT(std::abs(*s_none.elevator_per_speed - fd), 10 * 2e-3 * std::abs(fd));
 }

@@ -311,3 +311,45 @@ TEST(StaticElastic, DivergenceEqualsLiftingLineAtLargeAspectRatio) {
   EXPECT_NEAR(diff[16.0], 0.0, 0.015);
   EXPECT_LT(std::abs(diff[16.0]), std::abs(diff[8.0]));
 }
+
+// Seed Table 4's speed derivatives of the elastic airplane: C_X_u = d C_X / d(u/U0) at
+// constant density, where the Mach number goes as M (1 + u/U0) and the dynamic pressure as
+// q (1 + u/U0)^2 (static_elastic.hpp), against central differences of full solutions
+// (a new AIC and static-elastic airplane at M (1 +- e), q (1 +- e)^2, e = 1e-4). Linear forces
+// at lift: exact to the difference's O(e^2); vortex forces at zero lift, where the
+// linearized vortex loads are the pressure loads: exact too; vortex forces at lift: the
+// pressure-load tangent leaves out the lift-squared part of the load's own change
+// (measured: CL_u 0.39257 against 0.39202, 0.14%; held to 0.3% of the largest derivative).
+TEST(StaticElastic, SpeedDerivativesAreTheMachAndDynamicPressureTangentOfFullSolutions) {
+  const double M = 0.5, e = 1e-4;
+  const auto w = elastic_wing(4.0, 8, 8, 4, 0.0, M);
+  const Eigen::MatrixXd G = structure::fixed_free_flexibility(w->assembled, w->root);
+  const auto ref = config::reference_of(w->geometry);
+  struct Case {
+    aero::ForceModel forces;
+    double alpha, tol;
+  };
+  for (const Case k : {Case{aero::ForceModel::linear, 0.05, 1e-6}, Case{aero::ForceModel::vortex, 0.0, 1e-6},
+                       Case{aero::ForceModel::vortex, 0.05, 3e-3}}) {
+    auto airplane = [&](double m) { return std::make_unique<analysis::RigidAerodynamics>(w->panels, ref, m, 0.0, aero::AicOptions{}, aero::AeroCorrections{}, k.forces); };
+    const auto r0 = airplane(M), rp = airplane(M * (1 + e)), rm = airplane(M * (1 - e));
+    const analysis::AeroelasticOperators o0(*r0, w->coupling, 1.0), op(*rp, w->coupling, 1.0), om(*rm, w->coupling, 1.0);
+    const double qD = analysis::divergence_pressure(o0, G), q = 0.3 * qD;
+    analysis::FlightCondition fc;
+    fc.alpha = k.alpha;
+    const analysis::ElasticReference at{fc, std::nullopt};
+    const auto s0 = analysis::StaticElastic(o0, G, q, std::nullopt, at).analyse(fc);
+    const auto cp = analysis::StaticElastic(op, G, q * (1 + e) * (1 + e), std::nullopt, at).coefficients(fc);
+    const auto cm = analysis::StaticElastic(om, G, q * (1 - e) * (1 - e), std::nullopt, at).coefficients(fc);
+    ASSERT_TRUE(s0.speed_derivatives);
+    const double fd[3] = {(cp.CL - cm.CL) / (2 * e), (cp.CD - cm.CD) / (2 * e), (cp.Cm - cm.Cm) / (2 * e)};
+    const double got[3] = {s0.speed_derivatives->get("CL", "u"), s0.speed_derivatives->get("CD", "u"),
+                           s0.speed_derivatives->get("Cm", "u")};
+    const double scale = std::max({std::abs(fd[0]), std::abs(fd[1]), std::abs(fd[2])});
+    for (int i = 0; i < 3; ++i)
+      EXPECT_LE(std::abs(got[i] - fd[i]), k.tol * scale)
+          << "forces " << static_cast<int>(k.forces) << " alpha " << k.alpha << " output " << i << ": " << got[i] << " vs " << fd[i];
+    // The elastic part is there: the rigid airplane's M dC/dM alone is well off.
+    if (k.alpha > 0) EXPECT_GT(std::abs(got[0] - r0->analyse(fc).speed_derivatives->get("CL", "u")), 0.05 * std::abs(got[0]));
+  }
+}

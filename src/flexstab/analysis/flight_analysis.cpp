@@ -181,9 +181,9 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
                                     "(Table 4); beta-dot and the acceleration derivatives are printed but not in the "
                                     "equations (Etkin & Reid's model); ") +
                         (r.stability.speed_derivatives
-                             ? "speed derivatives C_L_u, C_D_u, C_m_u = M dC/dM (compressibility)"
-                             : "speed derivatives (C_L_u, C_D_u, C_m_u) of the elastic airplane are not computed yet "
-                               "and are taken as 0"));
+                             ? "speed derivatives C_L_u, C_D_u, C_m_u = M dC/dM (compressibility) + 2 q dC/dq (the "
+                               "elastic airplane's change with dynamic pressure; 0 for the rigid airplane)"
+                             : "speed derivatives (C_L_u, C_D_u, C_m_u) absent and taken as 0"));
     else
       r.notes.push_back("dynamics quasi-static: this model was built without the rate aerodynamics (no Table 4); "
                         "speed derivatives (C_L_u, C_D_u, C_m_u) are not computed yet and are taken as 0");

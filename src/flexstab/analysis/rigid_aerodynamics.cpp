@@ -69,34 +69,45 @@ RigidAerodynamics::RigidAerodynamics(const geometry::PanelSet& ps, const aero::R
     unit.elements = elements_;
     unit.velocity = induced_velocity(u);
   }
-  if (opt.rates) {
-    // Speed derivatives: the airplane at M +- h with the exact tangent of the unit solutions,
-    // dU/dM = -A^-1 (dA/dM) U (aero/mach_derivative.hpp), one more solve; the force points'
-    // velocities and the vortex elements (whose mean-normalwash terms depend on beta) at
-    // M +- h. Central in M, so O(h^2).
-    if (h > 0.0) {
-      std::shared_ptr<const CoefficientModel> speed[2];
-      for (int s = 0; s < 2; ++s) {
-        const double m = s == 0 ? mach + h : mach - h;
-        UnitSolutions v;
-        v.forces = forces;
-        v.dcp = u + (s == 0 ? h : -h) * du;
-        if (aero::is_vortex(forces)) {
-          v.elements = std::make_shared<const aero::VortexElements>(aero::vortex_elements(ps, m, &aic_.communicator()));
-          const aero::FieldPoints pts{v.elements->px, v.elements->py, v.elements->pz, v.elements->mirror};
-          v.velocity = aero::induced_velocity(ps, pts, m, v.dcp, &aic_.communicator());
-        }
-        speed[s] = std::make_shared<const CoefficientModel>(ps, ref, m, cdp, std::move(v));
-      }
-      set_speed_models(speed[0], speed[1]);
-    }
+  // Speed derivatives: the airplane at M +- h with the exact tangent of the unit solutions,
+  // dU/dM = -A^-1 (dA/dM) U (aero/mach_derivative.hpp), one more solve; the force points'
+  // velocities and the vortex elements (whose mean-normalwash terms depend on beta) at
+  // M +- h. Central in M, so O(h^2).
+  if (h > 0.0) {
+    speed_step_ = h;
+    mach_tangent_ = du;
+    if (aero::is_vortex(forces))
+      for (int side = 0; side < 2; ++side)
+        speed_elements_[side] = std::make_shared<const aero::VortexElements>(
+            aero::vortex_elements(ps, side == 0 ? mach + h : mach - h, &aic_.communicator()));
   }
   unit.dcp = std::move(u);
   unit.rate = std::move(rate);
   set_unit_solutions(std::move(unit));
+  // After the unit solutions: speed_model() takes their force model.
+  if (h > 0.0) set_speed_models(speed_model(+1, unit_dcp() + h * du), speed_model(-1, unit_dcp() - h * du));
 }
 
 RigidAerodynamics::~RigidAerodynamics() = default;
+
+Eigen::MatrixXd RigidAerodynamics::mach_tangent(const Eigen::MatrixXd& dcp) const {
+  return -solver_.solve(aero::aic_mach_derivative_times(panels(), mach(), dcp, &aic_.communicator()));
+}
+
+std::shared_ptr<const CoefficientModel> RigidAerodynamics::speed_model(int side, Eigen::MatrixXd dcp, bool offset) const {
+  if (speed_step_ <= 0.0) throw std::logic_error("speed_model: the model was built without speed models");
+  const double m = side > 0 ? mach() + speed_step_ : mach() - speed_step_;
+  UnitSolutions v;
+  v.forces = force_model();
+  v.dcp = std::move(dcp);
+  v.offset = offset;
+  if (aero::is_vortex(v.forces)) {
+    v.elements = speed_elements_[side > 0 ? 0 : 1];
+    const aero::FieldPoints pts{v.elements->px, v.elements->py, v.elements->pz, v.elements->mirror};
+    v.velocity = aero::induced_velocity(panels(), pts, m, v.dcp, &aic_.communicator());
+  }
+  return std::make_shared<const CoefficientModel>(panels(), reference(), m, cdp(), std::move(v));
+}
 
 Eigen::MatrixXd RigidAerodynamics::rate_pressures(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& steady) const {
   if (!rate_operator_) throw std::logic_error("rate_pressures: the model was built without the rate aerodynamics");

@@ -69,10 +69,10 @@ struct StabilityResult {
   /// by pressure integration of the rate pressures (no edge suction: linear forces).
   /// Absent when the model has no rate aerodynamics.
   std::optional<DerivativeTable> rate_derivatives;
-  /// Seed Table 4's speed derivatives, input "u": C_X_u = M dC_X/dM at the condition's
-  /// attitude, rates and controls (per u/U0: the compressibility part; the elastic airplane's
-  /// dynamic-pressure part is not in it). Absent when the model has no speed models
-  /// (RigidAerodynamics builds them with the rate aerodynamics; static-elastic: not yet).
+  /// Seed Table 4's speed derivatives, input "u": C_X_u = dC_X/d(u/U0) at the condition's
+  /// attitude, rates and controls at constant density: M dC_X/dM (compressibility), plus
+  /// for an elastic airplane 2 q dC_X/dq (its deformation grows with q; StaticElastic).
+  /// Absent when the model has no speed models (built with the rate aerodynamics).
   std::optional<DerivativeTable> speed_derivatives;
   /// Where the result is less trustworthy than usual, said in a sentence each (reports
   /// print them): the near-field drag of the vortex forces more than 5% from the Trefftz
@@ -225,6 +225,19 @@ class RigidAerodynamics : public CoefficientModel {
   /// the elastic modes' rate aerodynamics. Collective over the AIC's ranks. std::logic_error
   /// when the model was built without the rate aerodynamics (has_rates()).
   Eigen::MatrixXd rate_pressures(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& steady) const;
+  /// Speed derivatives (built with the rate aerodynamics): the Mach step h of the speed
+  /// models, 0 when there are none.
+  double speed_step() const { return speed_step_; }
+  /// dU/dM of the unit solutions (n x k; empty without speed models).
+  const Eigen::MatrixXd& unit_mach_tangent() const { return mach_tangent_; }
+  /// d(dcp)/dM = -A^-1 (dA/dM) dcp at a fixed right-hand side (aero/mach_derivative.hpp),
+  /// the Mach tangent of any solution of this AIC; collective over the AIC's ranks.
+  Eigen::MatrixXd mach_tangent(const Eigen::MatrixXd& dcp) const;
+  /// The model at M + h (side +1) or M - h (side -1) whose pressures are `dcp`: the force
+  /// points of that Mach number and their induced velocities (vortex forces). What a speed
+  /// derivative's central difference takes (CoefficientModel::set_speed_models). `offset`:
+  /// the last column is a reference part (UnitSolutions::offset).
+  std::shared_ptr<const CoefficientModel> speed_model(int side, Eigen::MatrixXd dcp, bool offset = false) const;
   /// Seconds spent on the rate aerodynamics (kernels, solve; 0 when not built).
   double rate_kernel_seconds() const { return rate_seconds_[0]; }
   double rate_solve_seconds() const { return rate_seconds_[1]; }
@@ -235,6 +248,9 @@ class RigidAerodynamics : public CoefficientModel {
   aero::CorrectedSolver solver_;
   std::shared_ptr<const aero::VortexElements> elements_;  ///< vortex forces: the force points
   std::unique_ptr<const aero::RateInfluence> rate_operator_;  ///< null without rate aerodynamics
+  double speed_step_ = 0.0;
+  Eigen::MatrixXd mach_tangent_;
+  std::shared_ptr<const aero::VortexElements> speed_elements_[2];  ///< vortex forces at M + h, M - h
 };
 
 }  // namespace flexstab::analysis

@@ -11,12 +11,13 @@ AeroelasticOperators::AeroelasticOperators(const RigidAerodynamics& r, const str
                                            double length_scale)
     : rigid(r) {
   const Eigen::MatrixXd B = c.incidence(r.panels());
-  const Eigen::MatrixXd L = c.load(r.panels(), length_scale);
+  L = c.load(r.panels(), length_scale);
   W = r.solve(B);
   if (!W.allFinite()) throw AnalysisError("elastic-incidence solution has non-finite values");
   Q = L * W;
   P = L * r.unit_dcp();
   if (r.unit_solutions().rate.size()) Pr = L * r.unit_solutions().rate;
+  if (r.speed_step() > 0.0) dW = r.mach_tangent(W);
   if (aero::is_vortex(r.force_model())) {
     VW = r.induced_velocity(W);
     const Eigen::Index n = static_cast<Eigen::Index>(r.panels().size());
@@ -67,6 +68,7 @@ StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::Matri
     // Rate pressures load the structure too: the quasi-static elastic response to them
     // (the static-elastic Table 4 columns).
     if (ops.Pr.size()) u.rate += ops.W * lu.solve(q * G * ops.Pr);
+    if (ops.dW.size()) set_speed_tangent(ops, G, lu, u.dcp, unit_deflection_);
     set_unit_solutions(std::move(u));
     set_increments(ops.rigid.increments());
     return;
@@ -118,8 +120,31 @@ StaticElastic::StaticElastic(const AeroelasticOperators& ops, const Eigen::Matri
     u.rate.resize(dcp.rows(), k + 1);
     u.rate << rigid.rate + ops.W * lu.solve(q * G * ops.Pr), Eigen::VectorXd::Zero(dcp.rows());
   }
+  if (ops.dW.size()) {
+    // The speed tangent by the pressure-load map (see the header).
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lin(Eigen::MatrixXd::Identity(n, n) - q * G * ops.Q);
+    set_speed_tangent(ops, G, lin, u.dcp, unit_deflection_);
+  }
   set_unit_solutions(std::move(u));
   set_increments(ops.rigid.increments());
+}
+
+void StaticElastic::set_speed_tangent(const AeroelasticOperators& ops, const Eigen::MatrixXd& G,
+                                      const Eigen::PartialPivLU<Eigen::MatrixXd>& K, const Eigen::MatrixXd& Ue,
+                                      const Eigen::MatrixXd& X) {
+  const RigidAerodynamics& rigid = ops.rigid;
+  const double M = rigid.mach(), h = rigid.speed_step();
+  // dU/dM of the rigid columns (the offset column, if any, has none: it is all elastic).
+  Eigen::MatrixXd dU = Eigen::MatrixXd::Zero(Ue.rows(), Ue.cols());
+  dU.leftCols(rigid.unit_mach_tangent().cols()) = rigid.unit_mach_tangent();
+  const Eigen::MatrixXd direct = dU + ops.dW * X;
+  const Eigen::MatrixXd dUe_dM = direct + ops.W * K.solve(q_ * G * (ops.L * direct));
+  const Eigen::MatrixXd dUe_dq = ops.W * K.solve(G * (ops.L * Ue));
+  const Eigen::MatrixXd T = M * dUe_dM + 2.0 * q_ * dUe_dq;
+  if (!T.allFinite()) throw AnalysisError("static-elastic speed tangent has non-finite values");
+  // An offset column (vortex forces' reference part) stays one in both.
+  const bool offset = Ue.cols() > rigid.unit_mach_tangent().cols();
+  set_speed_models(rigid.speed_model(+1, Ue + (h / M) * T, offset), rigid.speed_model(-1, Ue - (h / M) * T, offset));
 }
 
 }  // namespace flexstab::analysis

@@ -41,6 +41,11 @@ struct AeroelasticOperators {
   /// rate; pressure loads); empty when the rigid model has no rate aerodynamics.
   Eigen::MatrixXd Pr;
   Eigen::MatrixXd VW; ///< vortex forces: induced velocity at the force points per unit DOF (3 P x dofs)
+  Eigen::MatrixXd L;  ///< dofs x panels: nodal loads per unit q dCp (the pressure-load map)
+  /// dW/dM = -A^-1 (dA/dM) W (panels x dofs): the Mach tangent of the elastic incidence's
+  /// pressures, for the elastic speed derivatives; empty when the rigid model has no speed
+  /// models.
+  Eigen::MatrixXd dW;
   /// Vortex forces: nodal loads (N, N m) per unit q of a force coefficient (per Sref) acting
   /// at each panel's centroid, dofs x 3 n (the transpose of the spline's translation map).
   Eigen::SparseMatrix<double> LT;
@@ -59,6 +64,16 @@ struct ElasticReference {
 };
 
 /// The static-elastic airplane at dynamic pressure q (Pa) with flexibility G.
+///
+/// Speed derivatives (where the rigid model has speed models): d/d(u/U0) at constant
+/// density moves both the Mach number, M(1 + u/U0), and the dynamic pressure, q(1 + u/U0)^2,
+/// so the elastic unit solutions' speed tangent is M dU_e/dM + 2 q dU_e/dq with
+///   dU_e/dM = (I + W K^-1 q G L)(dU/dM + dW/dM X),   dU_e/dq = W K^-1 G L U_e,
+/// K = I - q G Q, X = K^-1 q G P the unit deflections (differentiating K X = q G P). The
+/// speed models are this airplane at M +- h with U_e +- (h/M) times that tangent, so that
+/// StabilityResult::speed_derivatives = M dC/dM + 2 q dC/dq (seed Table 4's C_X_u of the
+/// elastic airplane). With vortex forces the tangent uses the pressure-load map L (the
+/// linearized vortex loads' own q and M dependence is left out: a lift-squared term).
 ///
 /// Linear forces: the load map is linear and so is the airplane (docs/theory.md).
 /// Vortex forces: the loads are quadratic in the pressures and velocities, so the
@@ -92,6 +107,12 @@ class StaticElastic : public CoefficientModel {
   const Eigen::MatrixXd& unit_deflection() const { return unit_deflection_; }
 
  private:
+  /// The speed models from the unit solutions Ue, the unit deflections X and K = I - q G Q
+  /// factored (header comment above).
+  void set_speed_tangent(const AeroelasticOperators& ops, const Eigen::MatrixXd& G,
+                         const Eigen::PartialPivLU<Eigen::MatrixXd>& K, const Eigen::MatrixXd& Ue,
+                         const Eigen::MatrixXd& X);
+
   double q_, q_divergence_;
   int iterations_ = 0;
   Eigen::MatrixXd unit_deflection_;  ///< dofs x unit columns (+ the offset column)

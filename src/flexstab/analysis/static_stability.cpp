@@ -36,17 +36,17 @@ StaticStability static_stability(const CoefficientModel& m, const TrimTarget& t,
   // d/dV at 1 g: C_W n -> C_W (V/V0)^-2, so dC_W/dV = -2 C_W / V; the elastic
   // coefficients' change with q (dq/dV = 2 q / V) moves CL and Cm at fixed alpha, delta.
   double s1 = -2.0 * t.load_factor * cw / V, s2 = 0.0;
-  if (at_dq && dq > 0) {
+  // With speed derivatives (the whole d/d(u/U0): M dC/dM, and 2 q dC/dq for an elastic
+  // airplane, static_elastic.hpp), dC_X/dV = C_X_u / V at fixed alpha and controls;
+  // without them, the elastic change with q alone by the difference of the q + dq airplane.
+  if (s.speed_derivatives) {
+    s1 -= s.speed_derivatives->get("CL", "u") / V;
+    s2 -= s.speed_derivatives->get("Cm", "u") / V;
+  } else if (at_dq && dq > 0) {
     const Coefficients c0 = m.coefficients(trim.condition), c1 = at_dq->coefficients(trim.condition);
     const double dqdv = 2.0 * t.dynamic_pressure / V;
     s1 -= (c1.CL - c0.CL) / dq * dqdv;
     s2 -= (c1.Cm - c0.Cm) / dq * dqdv;
-  }
-  // The Mach number moves with the speed too (dM/dV = M/V at a given altitude): with the
-  // speed derivatives C_X_u = M dC_X/dM, dC_X/dV = C_X_u / V at fixed alpha and controls.
-  if (s.speed_derivatives) {
-    s1 -= s.speed_derivatives->get("CL", "u") / V;
-    s2 -= s.speed_derivatives->get("Cm", "u") / V;
   }
   out.alpha_per_speed = (cmd * s1 - cld * s2) / det;
   out.elevator_per_speed = (cla * s2 - cma * s1) / det;

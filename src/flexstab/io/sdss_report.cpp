@@ -171,9 +171,10 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
           return cell(c.stability.rate_derivatives->value(o, static_cast<Eigen::Index>(in)), label);
         });
       }
-    // Speed derivatives, per u/U0 (M dC/dM at the condition); "-" where not computed.
+    // Speed derivatives, per u/U0 (M dC/dM, + 2 q dC/dq in the elastic columns); "-" where not computed.
+    s += "  speed derivatives per u/U0 at constant density: M dC/dM, + 2 q dC/dq in the elastic columns\n";
     for (int o = 0; o < 6; ++o) {
-      const std::string label = fmt::format("{}_u (M dC/dM)", analysis::DerivativeTable::outputs[o]);
+      const std::string label = fmt::format("{}_u", analysis::DerivativeTable::outputs[o]);
       row(label, [&](const analysis::ColumnResult& c) {
         if (!c.stability.speed_derivatives) return cell(std::nullopt, "");
         return cell(c.stability.speed_derivatives->value(o, 0), label);
@@ -229,7 +230,7 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
   j["units"] =
       "SI; angles rad; derivatives per rad, stability axes; rates p b/2V, q c/2V, r b/2V; rate derivatives per "
       "alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2, q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V; speed "
-      "derivatives per u/U0 (M dC/dM)";
+      "derivatives per u/U0 (M dC/dM, + 2 q dC/dq in the elastic columns)";
   if (el) {
     auto inf_or = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     j["elastic"] = {{"divergence_free_free_Pa", inf_or(el->divergence_free_free)},
