@@ -48,9 +48,11 @@ struct FlexibleAirplane {
   Eigen::Vector3d cg;
 };
 
-/// `stiffness` multiplies every EI and GJ; `forces` the force model.
+/// `stiffness` multiplies every EI and GJ; `forces` the force model; `left_rigid`: the left
+/// wing carried by no axis (its panels stay rigid: an asymmetric elastic airplane).
 std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
-                                           aero::ForceModel forces = aero::ForceModel::vortex, double mach = 0.2) {
+                                           aero::ForceModel forces = aero::ForceModel::vortex, double mach = 0.2,
+                                           bool left_rigid = false) {
   auto a = std::make_unique<FlexibleAirplane>();
   a->geometry = support::wing_ttail_fin(support::Spanwise::aligned);
   a->panels = geometry::build_panels(a->geometry);
@@ -78,7 +80,8 @@ std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
   a->model.add_mass({2, 0}, 220.0, Vec3::Zero(), 20.0 * structure::Mat3::Identity());
   a->model.add_mass({2, 8}, 40.0, Vec3::Zero(), 5.0 * structure::Mat3::Identity());
   a->assembled = structure::assemble(a->model);
-  a->coupling = structure::couple_axes(a->panels, 1.0, a->model, a->assembled, {{"wing", +1}, {"wing", -1}, {"", +1}});
+  a->coupling = structure::couple_axes(a->panels, 1.0, a->model, a->assembled,
+                                       {{"wing", +1}, {left_rigid ? "" : "wing", -1}, {"", +1}});
   const auto mp = structure::mass_properties(a->assembled);
   a->cg = mp.cg;
   a->mass = analysis::AirplaneMass{mp.mass, mp.inertia};
@@ -257,6 +260,18 @@ TEST(ResidualElastic, SymmetricAirplaneSplitsIntoTwoSystemsEachModeInOne) {
   // Both axes hold elastic modes (a symmetric structure has both kinds among six).
   EXPECT_FALSE(r.systems[0].modes.empty());
   EXPECT_FALSE(r.systems[1].modes.empty());
+}
+
+// An elastic right wing beside a rigid left one: every mode loads both axes, so the
+// equations do not split; one coupled system holds all 8 + 2n states, and its classical
+// roots still come out named (rigid-dominated, four per axis by their kinetic energy).
+TEST(ResidualElastic, AsymmetricAirplaneIsOneCoupledSystem) {
+  const auto a = airplane(1.0, aero::ForceModel::vortex, 0.2, true);
+  const auto r = analysis::residual_elastic(input(*a, {1, 2, 3, 4}));
+  ASSERT_EQ(r.systems.size(), 1u);
+  EXPECT_EQ(r.systems[0].name, "coupled");
+  EXPECT_EQ(r.systems[0].A.rows(), 8 + 2 * 4);
+  for (const char* name : kRigidModes) EXPECT_NE(find(r, name), nullptr) << name;
 }
 
 TEST(ResidualElastic, LinearForcesAllModesResidualizedIsTheQuasiStaticAirplane) {

@@ -23,7 +23,9 @@
 // loads (2 u/U0 of the reference load, and its Mach part); the elastic velocity in the
 // vortex forces' onset flow (a term in lift times the elastic velocity); with vortex forces
 // the modes' residual response uses the pressure-load map (the rigid states' the linearized
-// vortex loads, as the static-elastic airplane).
+// vortex loads, as the static-elastic airplane), and the vortex forces are linearized about
+// the residual airplane's own reference deformation (G_r's, without the retained modes'
+// static part): terms of order lift times elastic deformation.
 #pragma once
 #include <Eigen/Dense>
 #include <complex>
