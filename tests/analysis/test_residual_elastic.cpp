@@ -284,6 +284,40 @@ TEST(ResidualElastic, LinearForcesAllModesResidualizedIsTheQuasiStaticAirplane) 
     EXPECT_LE(std::abs(find(r, name)->mode.root - find(ref, name)->root), 1e-8 * std::abs(find(ref, name)->root)) << name;
 }
 
+// The generalized forces and the elastic states' coefficients against the static-elastic
+// airplane: held static (eta' = eta'' = 0), the retained modes answer a rigid input s with
+// eta = (Omega^2 - Q_eta)^-1 Q_s, and C_s + C_eta eta must be the static-elastic free-free
+// airplane's derivative, since Phi Omega^-2 Phi^T + G_r = G_ff. Exact with linear forces
+// (the coefficients are linear in the pressures): alpha, q, the control and the speed
+// derivative u (2 q dC/dq + M dC/dM), to 1e-9 of each.
+TEST(ResidualElastic, StaticModesRecoverTheStaticElasticDerivativesFromTheGeneralizedForces) {
+  const auto a = airplane(1.0, aero::ForceModel::linear);
+  const auto in = input(*a, {1, 2, 3, 4, 5, 6});
+  const auto r = analysis::residual_elastic(in);
+  const analysis::StaticElastic se(*a->ops, a->free_free, 0.5 * kRho * kV * kV);
+  const auto ref = se.moved(a->cg).analyse(in.condition);
+  const auto& g = r.aerodynamics;
+  Eigen::VectorXd w2(6);
+  for (int j = 0; j < 6; ++j) w2(j) = std::pow(a->modes.elastic_omega()(j), 2);
+  const Eigen::MatrixXd K = Eigen::MatrixXd(w2.asDiagonal()) - g.stiffness;
+  auto check = [&](const std::string& input, const Eigen::VectorXd& load, double rows_CL, double rows_Cm, double se_CL,
+                   double se_Cm) {
+    const Eigen::VectorXd eta = K.partialPivLu().solve(load);
+    const double cl = rows_CL + g.coefficients_eta.row(0).dot(eta), cm = rows_Cm + g.coefficients_eta.row(4).dot(eta);
+    EXPECT_NEAR(cl, se_CL, 1e-9 * std::abs(se_CL)) << input;
+    EXPECT_NEAR(cm, se_Cm, 1e-9 * std::abs(se_Cm)) << input;
+    EXPECT_GT(std::abs(cl - rows_CL), 1e-3 * std::abs(se_CL)) << input << ": the modes carry part of it";
+  };
+  const auto& d = r.residual_airplane.derivatives;
+  check("alpha", g.rigid.col(0), d.get("CL", "alpha"), d.get("Cm", "alpha"), ref.derivatives.get("CL", "alpha"),
+        ref.derivatives.get("Cm", "alpha"));
+  check("q", g.rigid.col(3), d.get("CL", "q"), d.get("Cm", "q"), ref.derivatives.get("CL", "q"), ref.derivatives.get("Cm", "q"));
+  ASSERT_TRUE(r.residual_airplane.speed_derivatives && ref.speed_derivatives && g.speed.size() == 6);
+  const auto& su = *r.residual_airplane.speed_derivatives;
+  check("u", g.speed, su.get("CL", "u"), su.get("Cm", "u"), ref.speed_derivatives->get("CL", "u"),
+        ref.speed_derivatives->get("Cm", "u"));
+}
+
 TEST(ResidualElastic, RefusesAModeThatDoesNotExistAndNegativeDamping) {
   const auto a = airplane();
   EXPECT_THROW(analysis::residual_elastic(input(*a, {13})), AnalysisError);

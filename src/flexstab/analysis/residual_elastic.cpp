@@ -27,10 +27,17 @@ struct Shared {
   Eigen::MatrixXd rate_rate;    ///< rate pressures of the slopes' rate, per unit eta' (empty: no rates)
   Eigen::MatrixXd acceleration; ///< rate pressures of the normal velocity's rate, per unit eta''
   bool rates = false;
+  /// The reference flight: the static-elastic free-free airplane at the condition (every
+  /// mode static), its coefficients, pressures and deflection (model DOFs).
+  Coefficients reference;
+  Eigen::VectorXd p0, d0;
+  /// M (dU/dM c0 + dW/dM d0): the Mach part of the pressures' speed change at fixed
+  /// deformation (empty without speed models).
+  Eigen::VectorXd mach_pressures;
 };
 
 Shared prepare(const ResidualElasticInput& in) {
-  Shared sh{in, {}, {}, {}, {}, {}, {}, {}, {}, false};
+  Shared sh{in, {}, {}, {}, {}, {}, {}, {}, {}, false, {}, {}, {}, {}};
   const auto& modes = *in.modes;
   const int ne = modes.elastic_count();
   const auto& opt = in.options;
@@ -75,6 +82,20 @@ Shared prepare(const ResidualElasticInput& in) {
     const double f = in.length_scale / V;
     sh.rate_rate = f * rigid.rate_pressures(b, sh.eta);
     sh.acceleration = (f / V) * rigid.rate_pressures(bt, wt);
+  }
+  // The reference flight is the static-elastic free-free airplane's (at rest every mode is
+  // static: d0 = G_ff F0): its C_L and C_D carry the weight in Etkin & Reid's equations, and
+  // its pressures and deflection are what the speed perturbation scales.
+  const double q = 0.5 * in.flight.rho * V * V;
+  const StaticElastic se(*in.ops, *in.free_free, q, std::nullopt, ElasticReference{in.condition, in.moment_reference});
+  const CoefficientModel se_moved = se.moved(in.moment_reference);
+  sh.reference = se_moved.coefficients(in.condition);
+  sh.p0 = se_moved.pressures(in.condition);
+  const Eigen::VectorXd c0 = moved_combination(se.combination(in.condition), rigid.reference().point - in.moment_reference);
+  sh.d0 = se.unit_deflection() * c0;
+  if (rigid.speed_step() > 0.0) {
+    const Eigen::VectorXd cr = c0.head(rigid.unit_mach_tangent().cols());
+    sh.mach_pressures = rigid.mach() * (rigid.unit_mach_tangent() * cr + in.ops->dW * sh.d0);
   }
   return sh;
 }
@@ -259,8 +280,25 @@ Built build(const Shared& sh, int retained, bool residual) {
   const CoefficientModel model = se.moved(in.moment_reference);
   Built out;
   out.residual_airplane = model.analyse(in.condition);
-  const StabilityResult& res = out.residual_airplane;
+  StabilityResult& res = out.residual_airplane;
   const FlightCondition& fc = in.condition;
+  // Stability axes turn with alpha, so C_L_alpha and C_D_alpha hold the reference force:
+  // d/dalpha of (-C_X sin a + C_Z cos a) at fixed forces is minus the force's drag
+  // component, of the drag component C_L. The residual airplane's reference lacks the
+  // retained modes' static part; the whole airplane's (static-elastic free-free) is the one
+  // that turns. The force's drag component is C_D - C_Dp with vortex forces; with linear
+  // forces C_D holds the Trefftz-plane drag instead, so the pressure force of the missing
+  // pressures (and the profile drag's change) is taken.
+  {
+    const double dCL = sh.reference.CL - res.coefficients.CL;
+    double dDrag = sh.reference.CD - res.coefficients.CD;
+    if (!aero::is_vortex(model.force_model()))
+      dDrag = model.pressure_column_derivatives(fc, sh.p0 - model.pressures(fc))(1, 0) + sh.reference.CDv -
+              res.coefficients.CDv;
+    auto& v = res.derivatives.value;
+    v(0, 0) -= dDrag;  // CL_alpha
+    v(1, 0) += dCL;    // CD_alpha
+  }
 
   // The residual flexibility's quasi-static response to a pressure column p (pressure loads).
   const Eigen::Index dofs = Gr.rows();
@@ -298,11 +336,32 @@ Built build(const Shared& sh, int retained, bool residual) {
   rigid_p.col(5) = model.has_rates() ? Eigen::VectorXd(model.unit_solutions().rate * J.col(0) * (2.0 / model.reference().cref))
                                      : Eigen::VectorXd::Zero(Xe.rows());
   ga.rigid = LPhi * rigid_p;
+  // Speed: d/d(u/U0) of q Phi^T L p at fixed eta and rigid states, q -> q (1 + u/U0)^2 and
+  // M -> M (1 + u/U0): 2 q Phi^T L p0 + q Phi^T L dp, with the pressures' change
+  // dp = M dU/dM c0 + M dW/dM d0 + W G_r L (2 q p0 + q dp) (the residual part follows the
+  // load), i.e. dp = corrected(M dU/dM c0 + M dW/dM d0 + 2 q W G_r L p0).
+  if (sh.mach_pressures.size()) {
+    const Eigen::VectorXd drive = sh.mach_pressures + 2.0 * q * (ops.W * (Gr * (sh.load * sh.p0)));
+    const Eigen::VectorXd dp = corrected(drive);
+    if (n > 0) ga.speed = LPhi * (2.0 * sh.p0 + dp);
+    // The rigid rows' speed derivatives at fixed eta: the residual airplane's, about its own
+    // reference (no retained mode's static part), plus the coefficients of the pressure
+    // change it leaves out (dp against its own speed pressures). Exact with linear forces.
+    if (n > 0 && out.residual_airplane.speed_derivatives) {
+      const Eigen::MatrixXd x = dp - model.speed_pressures(fc);
+      out.residual_airplane.speed_derivatives->value +=
+          model.column_derivatives(fc, x, aero::is_vortex(model.force_model()) ? rigid.induced_velocity(x) : Eigen::MatrixXd());
+    }
+  }
 
   // E x' = F x, x = (u w q theta | beta p r phi | eta | eta'), SI.
   const Eigen::Index N = 8 + 2 * n;
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(N, N), F = Eigen::MatrixXd::Zero(N, N);
-  const PlantEquations lon = longitudinal_equations(in.geometry, in.mass, in.flight, longitudinal_derivatives(res));
+  // Reference coefficients of the whole (static-elastic free-free) airplane; perturbation
+  // derivatives of the residual airplane (at fixed eta).
+  LongitudinalDerivatives lo_d = longitudinal_derivatives(res);
+  lo_d.CL = sh.reference.CL, lo_d.CD = sh.reference.CD;
+  const PlantEquations lon = longitudinal_equations(in.geometry, in.mass, in.flight, lo_d);
   const PlantEquations lat = lateral_equations(in.geometry, in.mass, in.flight, lateral_derivatives(res));
   E.block(0, 0, 4, 4) = lon.E, F.block(0, 0, 4, 4) = lon.F;
   E.block(4, 4, 4, 4) = lat.E, F.block(4, 4, 4, 4) = lat.F;
@@ -335,6 +394,7 @@ Built build(const Shared& sh, int retained, bool residual) {
     F(r, 2) += ga.rigid(j, 3) * c / (2 * V);
     F(r, 6) += ga.rigid(j, 4) * b / (2 * V);
     E(r, 1) -= ga.rigid(j, 5) * c / (2 * V * V);
+    if (ga.speed.size()) F(r, 0) += ga.speed(j) / V;  // per u = U0 (u/U0)
   }
   if (!E.allFinite() || !F.allFinite()) throw AnalysisError("residual-elastic dynamics: the equations are not finite");
 
@@ -475,8 +535,11 @@ ResidualElasticResult residual_elastic(const ResidualElasticInput& in) {
   if (!sh.rates)
     r.notes.push_back("the model has no rate aerodynamics: the elastic modes' aerodynamic damping is that of the points' "
                       "normal velocity alone (no rate-of-incidence pressures) and there is no aerodynamic inertia");
-  r.notes.push_back("left out: the speed perturbation's change of the modal loads (2 u/U0 of the reference load and "
-                    "its Mach part); the rigid states' speed derivatives are those of the residual airplane");
+  if (!in.rigid->speed_step())
+    r.notes.push_back("the model has no speed models: the speed perturbation does not load the modes, and the rigid "
+                      "states have no speed derivatives");
+  r.notes.push_back("the rigid states' derivatives are the residual airplane's (at fixed modal coordinates), about the "
+                    "static-elastic free-free reference flight (its C_L, C_D, pressures and deflection)");
   if (aero::is_vortex(in.rigid->force_model()))
     r.notes.push_back("vortex forces: the elastic velocity is not in the onset flow of the forces on the airplane, and "
                       "the modes' residual response uses the pressure-load map");

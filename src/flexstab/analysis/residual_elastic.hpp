@@ -19,8 +19,11 @@
 // the elastic states' forces and moments. With no retained mode and G_r = G_ff it is the
 // quasi-static (static-elastic free-free) airplane exactly.
 //
-// What is left out (docs/theory.md says why): the speed perturbation's change of the modal
-// loads (2 u/U0 of the reference load, and its Mach part); the elastic velocity in the
+// The reference coefficients (C_L, C_D carrying the weight) are the static-elastic free-free
+// airplane's (at rest every mode is static); the speed perturbation changes the modal loads
+// by 2 u/U0 of the reference load plus the pressures' Mach and residual change.
+//
+// What is left out (docs/theory.md says why): the elastic velocity in the
 // vortex forces' onset flow (a term in lift times the elastic velocity); with vortex forces
 // the modes' residual response uses the pressure-load map (the rigid states' the linearized
 // vortex loads, as the static-elastic airplane), and the vortex forces are linearized about
@@ -95,6 +98,9 @@ struct ResidualElasticSystem {
 struct GeneralizedAerodynamics {
   std::vector<std::string> rigid_inputs;  ///< alpha beta p q r (rates non-dimensional) alpha_dot (per alpha-dot c/2V)
   Eigen::MatrixXd rigid;                  ///< modes x rigid_inputs
+  /// modes: per u/U0 (the dynamic pressure's and the Mach number's change of the modal
+  /// loads); empty without speed models.
+  Eigen::VectorXd speed;
   Eigen::MatrixXd stiffness, damping, inertia;  ///< modes x modes: per eta, eta', eta''
   /// 6 x modes each: d(CL CD CY Cl Cm Cn)/d(eta), /d(eta'), /d(eta''), stability axes.
   Eigen::MatrixXd coefficients_eta, coefficients_rate, coefficients_acceleration;

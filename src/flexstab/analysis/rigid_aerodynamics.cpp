@@ -331,6 +331,12 @@ Eigen::VectorXd CoefficientModel::combination(const FlightCondition& fc) const {
   return combination(s.data());
 }
 
+Eigen::VectorXd CoefficientModel::speed_pressures(const FlightCondition& fc) const {
+  if (!speed_plus_) return {};
+  const double f = mach_ / (speed_plus_->mach() - speed_minus_->mach());
+  return f * (speed_plus_->pressures(fc) - speed_minus_->pressures(fc));
+}
+
 Eigen::MatrixXd CoefficientModel::combination_jacobian(const FlightCondition& fc) const {
   const auto s = state_of(fc, control_count());
   constexpr double h = 1e-30;

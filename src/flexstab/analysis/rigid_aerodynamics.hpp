@@ -147,6 +147,9 @@ class CoefficientModel {
   /// dc/ds at a condition, k x (5 + controls): the unit solutions' weights per unit of each
   /// state input (alpha beta p q r, controls; rates non-dimensional), by complex step.
   Eigen::MatrixXd combination_jacobian(const FlightCondition& fc) const;
+  /// d(dCp)/d(u/U0) at a condition: the speed models' central difference of the pressures
+  /// (M d/dM, + 2 q d/dq for an elastic airplane); empty without speed models.
+  Eigen::VectorXd speed_pressures(const FlightCondition& fc) const;
   /// The combination c(state) of the unit solutions for a condition (dCp = U c).
   Eigen::VectorXd combination(const FlightCondition& fc) const;
 
