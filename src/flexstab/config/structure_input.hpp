@@ -31,7 +31,8 @@ struct DynamicsInput {
   std::vector<double> zeta;
   std::optional<double> structural_g;
   bool residual = true;    ///< truncated modes as residual flexibility
-  bool truncation = true;  ///< the truncation study
+  /// The truncation study (2 (n + 1) residual airplanes per condition: opt-in).
+  bool truncation = false;
   int line = 0;            ///< of `dynamics:`
   int modes_line = 0;      ///< of the key giving the modes
   std::string modes_field; ///< its path, for errors
