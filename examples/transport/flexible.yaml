@@ -5,7 +5,9 @@
 # (clamped at the wing root), with the roots of the controls-fixed dynamics.
 # The residual-elastic dynamics (`dynamics:`) keep the six lowest free-free elastic modes
 # as dynamic states, 2% damped, the others as residual flexibility.
-# The tail and the fin have no elastic axis: they are rigid (the report says so).
+# The fuselage axis carries the horizontal tail (both halves) and the fin: their points
+# ride on the nearest fuselage station, so fuselage bending turns the tail and the tail's
+# load bends the fuselage.
 # Stiffness and mass are of the order of a 60-tonne narrow-body transport, made up for
 # the example (not a real airplane).
 title: Flexible transport, trimmed cruise and pull-up
@@ -20,6 +22,7 @@ structure:
   clamp: {axis: wing, point: 0}
   axes:
     - name: fuselage
+      surface: [Horizontal tail, Fin]   # in the plane of symmetry: both tail halves
       plane_normal: [0, 1, 0]         # the plane of symmetry: EI is lateral, EI_inplane vertical bending
       points: [[0, 0, 0], [15.8, 0, 0], [31.0, 0, 0], [40.0, 0, 0]]
       segments:

@@ -10,7 +10,7 @@
 // The airplane: tests/support/airplanes.hpp's wing + T-tail + fin (S 10, c 1, b 10) on a
 // beam structure: wing elastic axes at 40% chord (both halves, joined at the root to the
 // fuselage), a fuselage beam from x = -2 to 5.3 with a nose mass (c.g. near x = 0.3, ahead
-// of the neutral point) and a tail mass; fin and tail ride rigidly with the body axes.
+// of the neutral point) and a tail mass; fin and tail ride on the fuselage beam.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,7 +49,7 @@ struct FlexibleAirplane {
 };
 
 /// `stiffness` multiplies every EI and GJ; `forces` the force model; `left_rigid`: the left
-/// wing carried by no axis (its panels stay rigid: an asymmetric elastic airplane).
+/// wing rigid on the wing root node (an asymmetric elastic airplane).
 std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
                                            aero::ForceModel forces = aero::ForceModel::vortex, double mach = 0.2,
                                            bool left_rigid = false) {
@@ -80,8 +80,13 @@ std::unique_ptr<FlexibleAirplane> airplane(double stiffness = 1.0,
   a->model.add_mass({2, 0}, 220.0, Vec3::Zero(), 20.0 * structure::Mat3::Identity());
   a->model.add_mass({2, 8}, 40.0, Vec3::Zero(), 5.0 * structure::Mat3::Identity());
   a->assembled = structure::assemble(a->model);
-  a->coupling = structure::couple_axes(a->panels, 1.0, a->model, a->assembled,
-                                       {{"wing", +1}, {left_rigid ? "" : "wing", -1}, {"", +1}});
+  // The fuselage (in the plane of symmetry) carries the tail's both halves and the fin;
+  // a rigid left wing rides on the root node, its loads into it.
+  structure::SurfaceLoading loading;
+  loading.axes = {{0, "wing", +1}, {2, "tail", 0}, {2, "fin", 0}};
+  if (left_rigid) loading.rigid = {{"wing", -1, a->model.global_node({2, 3}), 0}};
+  else loading.axes.push_back({1, "wing", -1});
+  a->coupling = structure::couple(a->panels, 1.0, a->assembled, &a->model, loading);
   const auto mp = structure::mass_properties(a->assembled);
   a->cg = mp.cg;
   a->mass = analysis::AirplaneMass{mp.mass, mp.inertia};

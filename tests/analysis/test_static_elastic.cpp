@@ -66,7 +66,7 @@ std::unique_ptr<ElasticWing> elastic_wing(double l, int elements, int nspan, int
   if (root_mass > 0.0) w->model.add_mass({0, 0}, root_mass, Vec3::Zero(), root_mass * structure::Mat3::Identity());
   w->assembled = structure::assemble(w->model);
   w->root = w->model.global_node({0, 0});
-  w->coupling = structure::couple_axes(w->panels, 1.0, w->model, w->assembled, {{"wing", +1}, {"wing", -1}});
+  w->coupling = structure::couple(w->panels, 1.0, w->assembled, &w->model, {{{0, "wing", +1}, {1, "wing", -1}}, {}, {}});
   w->rigid = std::make_unique<analysis::RigidAerodynamics>(w->panels, config::reference_of(w->geometry), mach, 0.0);
   w->ops = std::make_unique<analysis::AeroelasticOperators>(*w->rigid, w->coupling, 1.0);
   return w;

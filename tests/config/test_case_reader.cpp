@@ -195,9 +195,10 @@ conditions:)");
   // Assert
   ASSERT_TRUE(c.structure && c.structure->assembled);
   EXPECT_EQ(c.structure->assembled->dof_count(), 24);
-  ASSERT_EQ(c.structure->plates.size(), 1u);
-  EXPECT_EQ(c.structure->plates[0].nodes, (std::vector<int>{0, 1, 2, 3}));
+  ASSERT_EQ(c.structure->loading.plates.size(), 1u);
+  EXPECT_EQ(c.structure->loading.plates[0].nodes, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_EQ(c.structure->clamp_node, 0);
+  EXPECT_EQ(c.structure->deck_units, "SI");
   // A grid that is not in the model names its line and field.
   expect_error(replace(text, "grids: [11, 12, 13, 14]", "grids: [11, 12, 13, 99]"), "splines[0].grids[3]", 19);
 }
@@ -403,7 +404,7 @@ TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) 
   // without them, saying what is missing and the two ways to give it.
   ASSERT_TRUE(c.structure && c.structure->assembled);
   EXPECT_EQ(c.structure->assembled->dof_count(), 24);
-  EXPECT_EQ(c.structure->plates[0].nodes, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(c.structure->loading.plates[0].nodes, (std::vector<int>{0, 1, 2, 3}));
   const auto path = write_case("op4_bare.yaml", with(""));
   try {
     config::read_case(path);
@@ -417,6 +418,81 @@ TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) 
     EXPECT_NE(m.find("nodes_matrix: NAME"), std::string::npos) << m;
     EXPECT_NE(m.find("OP4 files hold matrices only"), std::string::npos) << m;
   }
+}
+
+TEST(CaseReader, ANastranDeckInItsOwnUnitsIsConvertedToSi) {
+  // Arrange: the 10 m cantilever deck (tests/data/structure/cantilever_small.bdf) declared
+  // in inches; the wing rides rigidly on its tip grid 21.
+  const std::string deck = std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/structure/cantilever_small.bdf";
+  auto with = [&](const std::string& units) {
+    return replace(kInline, "conditions:", "structure:\n  nastran: {file: " + deck + units +
+                                               "}\n  attach:\n    - {surface: wing, grid: 21}\nconditions:");
+  };
+  // Act
+  const auto si = config::read_case(write_case("deck_si.yaml", with("")));
+  const auto in = config::read_case(write_case("deck_in.yaml", with(", units: in-lbf")));
+  // Assert: lengths by 0.0254 exactly; the case's own units are the default.
+  ASSERT_TRUE(si.structure && in.structure);
+  EXPECT_EQ(si.structure->deck_units, "SI");
+  EXPECT_EQ(in.structure->deck_units, "in-lbf");
+  const int tip = si.structure->model.node_count() - 1;
+  EXPECT_DOUBLE_EQ(si.structure->model.position(tip).x(), 10.0);
+  EXPECT_DOUBLE_EQ(in.structure->model.position(tip).x(), 0.254);
+  ASSERT_EQ(in.structure->loading.rigid.size(), 1u);
+  EXPECT_EQ(in.structure->loading.rigid[0].side, 0);  // both halves of the wing
+  // An unknown system is refused at its field (line 16: nastran).
+  expect_error(with(", units: furlong"), "structure.nastran.units", 16);
+}
+
+TEST(CaseReader, EverySurfaceMustBeCarriedByTheStructure) {
+  // Arrange: a wing and a tail; an in-plane fuselage axis carrying the tail (a list), a
+  // mirrored wing axis carrying the wing.
+  const std::string two = replace(kInline, "conditions:", R"(    - name: tail
+      nchord: 2
+      yduplicate: 0.0
+      sections:
+        - {xle: [3, 0, 0], chord: 0.5, nspan: 2}
+        - {xle: [3.2, 1, 0], chord: 0.4}
+structure:
+  axes:
+    - name: fuselage
+      surface: [tail]
+      points: [[-1, 0, 0], [0.3, 0, 0], [3.5, 0, 0]]
+      segments: [{EI: 1e7, EI_inplane: 1e7, GJ: 1e7, mass_per_length: 20, pitch_inertia: 1},
+                 {EI: 1e7, EI_inplane: 1e7, GJ: 1e7, mass_per_length: 20, pitch_inertia: 1}]
+    - name: wing
+      surface: wing
+      mirror: true
+      points: [[0.3, 0, 0], [0.3, 2, 0]]
+      segments: [{elements: 4, EI: 1e6, EI_inplane: 1e7, GJ: 1e6, mass_per_length: 10, pitch_inertia: 1}]
+  joints:
+    - {master: {axis: fuselage, point: 1}, slave: {axis: wing, point: 0}}
+conditions:)");
+  // Act
+  const auto c = config::read_case(write_case("carried.yaml", two));
+  // Assert: the fuselage carries both tail halves (side 0), the wing axis and its image the
+  // wing's two sides.
+  ASSERT_TRUE(c.structure);
+  const auto& axes = c.structure->loading.axes;
+  ASSERT_EQ(axes.size(), 3u);
+  EXPECT_EQ(axes[0].surface, "tail");
+  EXPECT_EQ(axes[0].side, 0);
+  EXPECT_EQ(axes[1].side, +1);
+  EXPECT_EQ(axes[2].side, -1);
+  // Without the fuselage's surface the tail is carried by nothing: refused at structure:.
+  const std::string loose = replace(two, "      surface: [tail]\n", "");
+  const auto path = write_case("loose.yaml", loose);
+  try {
+    config::read_case(path);
+    FAIL() << "an uncarried tail was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'tail' carried by nothing"), std::string::npos) << e.what();
+  }
+  // Riding rigidly on a node is the third way (the wing's image node for its image).
+  const auto rigid = config::read_case(write_case(
+      "rigid.yaml", replace(loose, "conditions:", "  attach:\n    - {surface: tail, at: {axis: fuselage, point: 2}}\nconditions:")));
+  ASSERT_EQ(rigid.structure->loading.rigid.size(), 1u);
+  EXPECT_EQ(rigid.structure->loading.rigid[0].node, rigid.structure->model.global_node({0, 2}));
 }
 
 namespace {

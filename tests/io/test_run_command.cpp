@@ -225,8 +225,9 @@ TEST(RunCommand, FlexibleTransportGivesTrimmedRigidAndStaticElasticColumns) {
                fx = cols[2]["derivatives"]["CL_alpha"];
   EXPECT_LT(ff, rigid);
   EXPECT_LT(fx, ff);
-  // The tail and the fin have no elastic axis: the report says they are rigid.
-  EXPECT_NE(r.output.find("carried by no elastic axis (rigid): Horizontal tail"), std::string::npos);
+  // The fuselage axis carries the tail (both halves) and the fin: the report says so.
+  EXPECT_NE(r.output.find("Horizontal tail (YDUP): axis 'fuselage'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Fin: axis 'fuselage'"), std::string::npos);
   EXPECT_EQ(r.output.find("nan"), std::string::npos);
   // results.h5 holds the structure (modes) beside the conditions.
   const hid_t f = H5Fopen((out / "results.h5").string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -340,7 +341,7 @@ TEST(RunCommand, NastranTwoSparWingThroughPlateSplines) {
   // lies above the case's 2000 Pa (else the run would have stopped with status 3).
   EXPECT_GT(cols[2]["derivatives"]["CL_alpha"].get<double>(), cols[0]["derivatives"]["CL_alpha"].get<double>());
   EXPECT_GT(qd, 2000.0);
-  EXPECT_TRUE(s[0]["sdss"]["elastic"]["rigid_surfaces"].empty());
+  EXPECT_EQ(s[0]["sdss"]["elastic"]["surfaces_carried_by"].size(), 2u);
   // The input fingerprint (config/input_fingerprint.hpp) is recorded in both result files,
   // the case's and the condition's, as read_case computes them; the bulk-data file is in it.
   const auto input = config::read_case((dir / "case.yaml").string());

@@ -16,7 +16,8 @@ using structure::Vec3;
 namespace {
 
 /// A swept, dihedralled wing with a tail; the wing carried by a swept axis (and its image),
-/// the tail rigid. Lengths in feet (scale 0.3048) to exercise the unit scaling.
+/// the tail (both halves) rigid on the wing root node. Lengths in feet (scale 0.3048) to
+/// exercise the unit scaling.
 struct Fixture {
   config::AvlGeometry g;
   geometry::PanelSet ps;
@@ -51,7 +52,10 @@ struct Fixture {
     }
     model.add_joint({0, 0}, {1, 0});
     am = structure::assemble(model);
-    c = structure::couple_axes(ps, scale, model, am, {{"wing", +1}, {"wing", -1}});
+    c = structure::couple(ps, scale, am, &model, loading());
+  }
+  structure::SurfaceLoading loading() const {
+    return {{{0, "wing", +1, 0}, {1, "wing", -1, 0}}, {}, {{"tail", 0, model.global_node({0, 0}), 0}}};
   }
 };
 
@@ -63,14 +67,12 @@ TEST(AeroCoupling, RigidPitchOfTheStructureIsAnAngleOfAttack) {
   const Eigen::VectorXd pitch = structure::rigid_body_modes(f.am).col(4);
   // Act
   const Eigen::VectorXd rhs = f.c.incidence(f.ps) * pitch;
-  // Assert: on the carried panels it is the unit-alpha right-hand side (-e_z, the wind's
-  // z component), exactly; the tail, carried by no axis, does not move.
+  // Assert: on every panel (the wing on its axes, the tail on the root node) it is the
+  // unit-alpha right-hand side (-e_z, the wind's z component), exactly.
   const Eigen::VectorXd alpha = aero::unit_right_hand_sides(f.ps, config::reference_of(f.g)).columns.col(2);
-  for (std::size_t i = 0; i < f.ps.size(); ++i) {
-    const double expected = f.c.panel_axis[i] >= 0 ? alpha(i) : 0.0;
-    EXPECT_NEAR(rhs(i), expected, 1e-14) << "panel " << i;
-  }
-  EXPECT_EQ(f.c.rigid_surfaces, (std::vector<std::string>{"tail", "tail (YDUP)"}));
+  for (std::size_t i = 0; i < f.ps.size(); ++i) EXPECT_NEAR(rhs(i), alpha(i), 1e-14) << "panel " << i;
+  ASSERT_EQ(f.c.carried_by.size(), 4u);
+  EXPECT_EQ(f.c.carried_by[2], "tail: node 0 (rigid)");
 }
 
 TEST(AeroCoupling, RigidBodyMotionMovesEveryCarriedCentroidRigidly) {
@@ -80,7 +82,6 @@ TEST(AeroCoupling, RigidBodyMotionMovesEveryCarriedCentroidRigidly) {
   const Eigen::MatrixXd U = f.c.translation * R;
   double worst = 0.0;
   for (std::size_t i = 0; i < f.ps.size(); ++i) {
-    if (f.c.panel_axis[i] < 0) continue;
     const Vec3 P = f.ps.centroid(i) * Fixture::scale;
     for (int k = 0; k < 6; ++k) {
       const Vec3 expected = k < 3 ? Vec3(Vec3::Unit(k)) : Vec3(Vec3::Unit(k - 3).cross(P - ref));
@@ -95,7 +96,7 @@ TEST(AeroCoupling, RigidBodyMotionMovesEveryCarriedCentroidRigidly) {
 // rate Omega about the reference point gives the unit rotation right-hand side (per Omega/V,
 // geometry lengths: the structure's metres divided by the scale), a translation velocity
 // along k the opposite of the wind component k. Exact on the carried panels (the beam
-// spline moves them rigidly), 0 on the rigid tail.
+// spline moves them rigidly) and on the tail riding on the root node.
 TEST(AeroCoupling, NormalwashOfARigidVelocityIsTheRotationAndWindColumns) {
   // Arrange
   const Fixture f;
@@ -110,9 +111,8 @@ TEST(AeroCoupling, NormalwashOfARigidVelocityIsTheRotationAndWindColumns) {
   for (std::size_t i = 0; i < f.ps.size(); ++i)
     for (int k = 0; k < 6; ++k) {
       const Eigen::Index r = static_cast<Eigen::Index>(i);
-      const double expected = f.c.panel_axis[i] < 0 ? 0.0
-                              : k < 3            ? -unit(r, aero::UnitRhs::wind + k)
-                                                 : Fixture::scale * unit(r, aero::UnitRhs::rotation + k - 3);
+      const double expected =
+          k < 3 ? -unit(r, aero::UnitRhs::wind + k) : Fixture::scale * unit(r, aero::UnitRhs::rotation + k - 3);
       worst = std::max(worst, std::abs(rhs(r, k) - expected));
       scale = std::max(scale, std::abs(expected));
     }
@@ -128,10 +128,10 @@ TEST(AeroCoupling, LoadTransferConservesTotalForceAndMoment) {
   // Act: nodal loads; their resultant about ref through the rigid modes (virtual work).
   const Eigen::VectorXd F = f.c.load(f.ps, Fixture::scale) * dcp;
   const Eigen::VectorXd resultant = structure::rigid_body_modes(f.am, ref).transpose() * F;
-  // Assert: equal to the panel forces' own resultant over the carried panels.
+  // Assert: equal to the panel forces' own resultant over every panel (the rigid tail's
+  // loads go into its node: nothing is lost).
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   for (std::size_t i = 0; i < f.ps.size(); ++i) {
-    if (f.c.panel_axis[i] < 0) continue;
     const Vec3 fi = f.ps.normal(i) * f.ps.area[i] * Fixture::scale * Fixture::scale * dcp(i);
     force += fi;
     moment += (f.ps.centroid(i) * Fixture::scale - ref).cross(fi);
@@ -142,8 +142,57 @@ TEST(AeroCoupling, LoadTransferConservesTotalForceAndMoment) {
 
 TEST(AeroCoupling, AnAxisNamingAMissingSurfaceIsRefused) {
   const Fixture f;
-  EXPECT_THROW(structure::couple_axes(f.ps, Fixture::scale, f.model, f.am, {{"wing", +1}, {"fin", -1}}), InputError);
-  EXPECT_THROW(structure::couple_axes(f.ps, Fixture::scale, f.model, f.am, {{"wing", +1}, {"wing", +1}}), InputError);
+  auto with_axes = [&](std::vector<structure::AxisLoading> axes) {
+    auto l = f.loading();
+    l.axes = std::move(axes);
+    return structure::couple(f.ps, Fixture::scale, f.am, &f.model, l);
+  };
+  EXPECT_THROW(with_axes({{0, "wing", +1}, {1, "fin", -1}}), InputError);
+  EXPECT_THROW(with_axes({{0, "wing", +1}, {1, "wing", +1}}), InputError);
+}
+
+TEST(AeroCoupling, ASurfaceCarriedByNothingIsRefusedWithItsName) {
+  // Arrange: the tail's attachment left out.
+  const Fixture f;
+  auto l = f.loading();
+  l.rigid.clear();
+  // Act / Assert: refused, naming both halves of the tail.
+  try {
+    structure::couple(f.ps, Fixture::scale, f.am, &f.model, l);
+    FAIL() << "an uncarried surface was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'tail', 'tail (YDUP)' carried by nothing"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AeroCoupling, ARigidSurfaceRidesOnItsNodeAndLoadsOnlyIt) {
+  // Arrange: a motion of the root node alone (pitch 0.01 rad and heave 0.02 m), the other
+  // nodes still; the tail on the root node at N.
+  const Fixture f;
+  const int node = f.model.global_node({0, 0});
+  const Vec3 N = f.am.positions[node];
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(6 * static_cast<Eigen::Index>(f.am.positions.size()));
+  // The image axis' root is tied to the root (the same point): it moves with it.
+  for (const int n : {node, f.model.global_node({1, 0})}) full(6 * n + 2) = 0.02, full(6 * n + 4) = 0.01;
+  // The model DOFs of that nodal motion: least squares through the expansion (exact: the
+  // root node is independent, its slave moves as it does).
+  const Eigen::MatrixXd T = f.am.expansion();
+  const Eigen::VectorXd q = T.colPivHouseholderQr().solve(full);
+  ASSERT_LT((T * q - full).norm(), 1e-12);
+  // Act
+  const Eigen::MatrixXd U = f.c.translation * q;
+  // Assert: every tail centroid moves as u(N) + theta(N) x (P - N).
+  double worst = 0.0;
+  int tail = 0;
+  for (std::size_t i = 0; i < f.ps.size(); ++i) {
+    if (f.ps.surfaces[f.ps.strips[f.ps.strip[i]].surface].name.rfind("tail", 0) != 0) continue;
+    ++tail;
+    const Vec3 P = f.ps.centroid(i) * Fixture::scale;
+    const Vec3 expected = Vec3(0, 0, 0.02) + Vec3(0, 0.01, 0).cross(P - N);
+    worst = std::max(worst, (U.block(3 * static_cast<Eigen::Index>(i), 0, 3, 1) - expected).norm());
+  }
+  EXPECT_GT(tail, 0);
+  EXPECT_LT(worst, 1e-15);
 }
 
 namespace {
@@ -177,7 +226,7 @@ struct PlateFixture {
     am = structure::assemble(model);
     std::vector<int> right, left;
     for (int n = 0; n < model.node_count(); ++n) (model.position(n).y() > 0 ? right : left).push_back(n);
-    c = structure::couple(ps, 1.0, am, nullptr, {}, {{"wing", +1, right, 0.0, 0}, {"wing", -1, left, 0.0, 0}});
+    c = structure::couple(ps, 1.0, am, nullptr, {{}, {{"wing", +1, right, {}, 0.0, 0}, {"wing", -1, left, {}, 0.0, 0}}, {}});
   }
 };
 }  // namespace
@@ -190,7 +239,37 @@ TEST(AeroCoupling, PlateSplineTurnsARigidPitchIntoAnAngleOfAttack) {
   const Eigen::VectorXd rhs = f.c.incidence(f.ps) * pitch;
   const Eigen::VectorXd alpha = aero::unit_right_hand_sides(f.ps, config::reference_of(f.g)).columns.col(2);
   EXPECT_LT((rhs - alpha).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_TRUE(f.c.rigid_surfaces.empty());
+}
+
+TEST(AeroCoupling, PlateSplineThroughRigidlyTiedGridsUsesTheirOwnPositions) {
+  // Arrange: one straight spar per side (its nodes collinear: a plate spline through them
+  // alone is not determined), each node carrying two grids 0.5 m fore and aft by rigid
+  // links (RBAR-style). The spline goes through the grids' own positions and a grid moves
+  // as u(N) + theta(N) x (G - N).
+  PlateFixture f;
+  structure::SurfaceLoading l;
+  for (int side : {+1, -1}) {
+    structure::PlateSplineLoading p{"wing", side, {}, {}, 0.0, 0};
+    for (int n = 0; n < f.model.node_count(); ++n) {
+      const Vec3 X = f.model.position(n);
+      if (X.y() * side < 0 || std::abs(X.x() - (0.6 + 0.35 * std::abs(X.y()))) > 1e-2) continue;  // front spar only
+      for (double dx : {-0.5, 0.5}) {
+        p.nodes.push_back(n);
+        p.points.push_back(X + Vec3(dx, 0, 0));
+      }
+    }
+    l.plates.push_back(p);
+  }
+  // Act: a rigid pitch.
+  const auto c = structure::couple(f.ps, 1.0, f.am, nullptr, l);
+  const Eigen::VectorXd pitch = structure::rigid_body_modes(f.am).col(4);
+  const Eigen::VectorXd rhs = c.incidence(f.ps) * pitch;
+  // Assert: the pitch is the angle of attack (the tied grids' w is linear: exact).
+  const Eigen::VectorXd alpha = aero::unit_right_hand_sides(f.ps, config::reference_of(f.g)).columns.col(2);
+  EXPECT_LT((rhs - alpha).cwiseAbs().maxCoeff(), 1e-10);
+  // Collapsed onto their nodes (the grids at the spar), the same spline is not determined.
+  for (auto& p : l.plates) p.points.clear();
+  EXPECT_THROW(structure::couple(f.ps, 1.0, f.am, nullptr, l), InputError);
 }
 
 TEST(AeroCoupling, PlateSplineNormalwashOfARigidPitchRateIsThePitchRateColumn) {

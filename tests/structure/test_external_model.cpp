@@ -13,6 +13,7 @@
 #include <string>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 #include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/structure/external_model.hpp"
 #include "tests/support/op4_text.hpp"
@@ -26,7 +27,7 @@ using namespace flexstab::structure;
 namespace {
 
 // A swept, slightly dihedral free beam with a tip mass: 8 elements, 9 nodes, 54 DOFs.
-AssembledModel internal_model() {
+BeamModel internal_beam() {
   BeamModel b;
   ElasticAxis a;
   a.name = "wing";
@@ -38,8 +39,9 @@ AssembledModel internal_model() {
   b.add_axis(a);
   Mat3 J = Mat3::Identity() * 2.0;
   b.add_mass({0, 8}, 40.0, Vec3(0.2, 0.0, -0.1), J);
-  return assemble(b);
+  return b;
 }
+AssembledModel internal_model() { return assemble(internal_beam()); }
 
 std::string tmp(const std::string& name) { return testing::TempDir() + "esic_" + name; }
 
@@ -84,6 +86,44 @@ TEST(ExternalModel, CsvStiffnessAndMassGiveTheInternalFrequencies) {
   const MassProperties pa = mass_properties(a), pb = mass_properties(b);
   EXPECT_NEAR(pb.mass, pa.mass, 1e-12 * pa.mass);
   EXPECT_LT((pb.cg - pa.cg).norm(), 1e-12);
+}
+
+// Units: the same beam written in inch-lbf-s (every property divided by its unit: NIST SP
+// 811 constants, 1 in = 0.0254 m, 1 lbf = 4.4482216152605 N, mass in lbf s^2/in) and
+// assembled there, gives K and M in those units; to_si of that external model must be the
+// SI model: the same free-free frequencies (1e-10) and the same fixed-free flexibility
+// (1e-10 of its largest entry), entry by entry the SI matrices.
+TEST(ExternalModel, AModelInInchesConvertsToTheSiModel) {
+  // Arrange: the beam in inches (a path independent of to_si: the element matrices are
+  // formed in the deck's units).
+  const core::UnitSystem in = core::unit_system("in-lbf");
+  const BeamModel si = internal_beam();
+  BeamModel deck;
+  {
+    ElasticAxis a = si.axis(0);
+    for (auto& x : a.nodes) x /= in.length;
+    for (auto& p : a.elements) {
+      p.EI1 /= in.stiffness(), p.EI2 /= in.stiffness(), p.GJ /= in.stiffness(), p.EA /= in.force;
+      p.mass_per_length /= in.mass_per_length(), p.pitch_inertia /= in.inertia_per_length(), p.cg_offset /= in.length;
+    }
+    deck.add_axis(a);
+    const auto& m = si.masses()[0];
+    deck.add_mass({0, 8}, m.mass / in.mass, m.offset / in.length, m.inertia / in.inertia());
+  }
+  const AssembledModel a = assemble(si), d = assemble(deck);
+  ExternalModel ext;
+  ext.source = "inch deck";
+  for (std::size_t k = 0; k < d.positions.size(); ++k) ext.node_ids.push_back(101 + static_cast<int>(k)), ext.positions.push_back(d.positions[k]);
+  ext.stiffness = d.K, ext.mass = d.M;
+  // Act
+  const AssembledModel b = to_assembled(to_si(ext, in));
+  // Assert
+  EXPECT_LT((b.K - a.K).cwiseAbs().maxCoeff(), 1e-10 * a.K.cwiseAbs().maxCoeff());
+  EXPECT_LT((b.M - a.M).cwiseAbs().maxCoeff(), 1e-10 * a.M.cwiseAbs().maxCoeff());
+  EXPECT_LT(max_rel(free_free_modes(b).elastic_omega(), free_free_modes(a).elastic_omega()), 1e-10);
+  const Eigen::MatrixXd Ga = fixed_free_flexibility(a, 0), Gb = fixed_free_flexibility(b, 0);
+  EXPECT_LT((Gb - Ga).cwiseAbs().maxCoeff(), 1e-10 * Ga.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(b.positions[8].y(), 8.0, 1e-12);
 }
 
 TEST(ExternalModel, Op4StiffnessAndMassGiveTheInternalFrequencies) {

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/units.hpp"
 #include "flexstab/structure/beam_assembly.hpp"
 #include "flexstab/structure/flexibility.hpp"
 #include "flexstab/structure/mass_properties.hpp"
@@ -190,11 +191,70 @@ TEST(NastranBulk, WtmassScalesAllMass) {
   EXPECT_DOUBLE_EQ(b4.wtmass, 0.25);
 }
 
+// The same cantilever (CBAR, MAT1 with RHO, PBAR with NSM, a tip CONM2 with offset and
+// inertia) written in SI, in inch-lbf-s with its masses in pounds and WTMASS = 1/386.0886,
+// and in ft-slug. Constants (NIST SP 811, 2008, appendix B): 1 in = 0.0254 m exactly,
+// 1 ft = 0.3048 m, 1 lbf = 0.45359237 kg x 9.80665 m/s^2 = 4.4482216152605 N; the deck mass
+// unit lbf s^2/in (snail) = 4.4482216152605 / 0.0254 kg, the slug 4.4482216152605 / 0.3048 kg.
+// The inch deck's "pounds" are m_SI / (snail WTMASS): with 386.0886 in/s^2 for g0
+// (9.80665 / 0.0254 = 386.08858...) they are pounds to 4e-8. After to_si the frequencies
+// and the fixed-free flexibility agree to 1e-10 (they differ by the rounding of the unit
+// factors only).
+TEST(NastranBulk, DeckInInchesOrFeetConvertsToTheSameStructure) {
+  struct Units {
+    const char* name;
+    double L, F, m;  // SI per deck unit: length, force, mass (after WTMASS)
+    double wtmass;
+  };
+  const double lbf = 0.45359237 * 9.80665;
+  const Units systems[] = {{"SI", 1.0, 1.0, 1.0, 1.0},
+                           {"in-lbf", 0.0254, lbf, lbf / 0.0254, 1.0 / 386.0886},
+                           {"ft-slug", 0.3048, lbf, lbf / 0.3048, 1.0}};
+  const double nsm = 3.0, tip_mass = 12.0, tip_I = 4.0;  // kg/m, kg, kg m^2
+  std::vector<Eigen::VectorXd> omegas;
+  std::vector<Eigen::MatrixXd> flex;
+  double raw_inch_flex = 0.0;
+  for (const auto& u : systems) {
+    // Arrange: the SI values divided by the deck unit (masses also by WTMASS).
+    const double mass = u.m * u.wtmass;
+    std::ostringstream d;
+    d.precision(17);
+    const int n = 10;
+    for (int i = 0; i <= n; ++i) d << "GRID," << i + 1 << ",," << kL * i / n / u.L << ",0.,0.\n";
+    d << "MAT1,1," << kE / (u.F / (u.L * u.L)) << ",," << kNu << "," << kRho / (mass / std::pow(u.L, 3)) << "\n";
+    d << "PBAR,1,1," << kA / std::pow(u.L, 2) << "," << kI1 / std::pow(u.L, 4) << "," << kI2 / std::pow(u.L, 4) << ","
+      << kJ / std::pow(u.L, 4) << "," << nsm / (mass / u.L) << "\n";
+    for (int i = 0; i < n; ++i) d << "CBAR," << i + 1 << ",1," << i + 1 << "," << i + 2 << ",0.,0.,1.\n";
+    d << "CONM2,100,11,," << tip_mass / mass << ",," << 0.2 / u.L << "," << 0.1 / u.L << "\n,"
+      << tip_I / (mass * u.L * u.L) << ",," << tip_I / (mass * u.L * u.L) << ",,," << tip_I / (mass * u.L * u.L) << "\n";
+    if (u.wtmass != 1.0) d << "PARAM,WTMASS," << u.wtmass << "\n";
+    // Act
+    const BulkModel deck = parse_nastran_bulk(d.str(), u.name);
+    const BulkModel b = to_si(deck, core::unit_system(u.name));
+    if (std::string(u.name) == "in-lbf")
+      raw_inch_flex = fixed_free_flexibility(assemble(deck.beam), deck.node_of(1)).cwiseAbs().maxCoeff();
+    const AssembledModel a = assemble(b.beam);
+    omegas.push_back(cantilever_modes(a, b.node_of(1), 8).omega);
+    flex.push_back(fixed_free_flexibility(a, b.node_of(1)));
+    EXPECT_NEAR(b.grids.at(11).position.x(), kL, 1e-13 * kL) << u.name;
+  }
+  // Assert
+  for (std::size_t k = 1; k < omegas.size(); ++k) {
+    EXPECT_LT((omegas[k] - omegas[0]).cwiseAbs().maxCoeff(), 1e-10 * omegas[0].maxCoeff()) << systems[k].name;
+    EXPECT_LT((flex[k] - flex[0]).cwiseAbs().maxCoeff(), 1e-10 * flex[0].cwiseAbs().maxCoeff()) << systems[k].name;
+  }
+  // And the deck really was in other units: read as SI, the inch deck is another structure
+  // (its frequencies are the same in any consistent system; its flexibility is not).
+  EXPECT_GT(std::abs(raw_inch_flex / flex[0].cwiseAbs().maxCoeff() - 1.0), 0.1);
+}
+
 TEST(NastranBulk, Rbe2AndRbarJoinTwoBeamsRigidly) {
   // Arrange: beam 1 x = 0..4 (grids 1-9), rigid link 9 -> 10 over x = 4..5, beam 2 x = 5..9
   // (grids 10-18); tip load P along z at grid 18. Unit-load method: w = P / (3 E I1)
   // [L^3 - (L - L1)^3 + L2^3] with L = 9, L1 = L2 = 4 (the rigid segment does not bend).
-  for (const std::string link : {"RBE2,100,9,123456,10\n", "RBAR,100,9,10,123456,,,123456\n"}) {
+  // QRG RBAR remark: CMA and CMB blank make every DOF not in CNA/CNB dependent, so the last
+  // form (CNB blank) is the same link as the second.
+  for (const std::string link : {"RBE2,100,9,123456,10\n", "RBAR,100,9,10,123456,,,123456\n", "RBAR,100,9,10,123456\n"}) {
     std::ostringstream s;
     for (int i = 0; i < 9; ++i) s << "GRID," << i + 1 << ",," << 0.5 * i << ",0.,0.\n";
     for (int i = 0; i < 9; ++i) s << "GRID," << i + 10 << ",," << 5.0 + 0.5 * i << ",0.,0.\n";

@@ -78,7 +78,7 @@ struct ElasticSummary {
   double divergence_free_free = 0;            ///< q_D, Pa (infinity: none)
   double divergence_fixed_free = 0;
   int clamp_node = -1;
-  std::vector<std::string> rigid_surfaces;    ///< surfaces no elastic axis carries
+  std::vector<std::string> carried_by;        ///< "surface: what carries it", each surface
   double max_deflection = 0;                  ///< m, largest nodal translation (free-free)
   double max_twist = 0;                       ///< rad, largest nodal rotation (free-free)
 };

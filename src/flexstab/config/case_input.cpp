@@ -463,21 +463,36 @@ CaseInput read_case(const std::string& path) {
   }
   if (top.has("structure")) {
     c.structure = read_structure(c.file, top["structure"].node, c.units);
-    // Each axis and spline loads a surface by name: a name the geometry lacks would leave
-    // that surface rigid without a word (the axis carrying no air load), so it is refused here.
+    // Each axis, spline and attachment carries surfaces by name: a name the geometry lacks
+    // is refused here, and so is a surface nothing carries (its loads would never reach the
+    // structure; a free-free airplane's inertia relief would miss them).
     std::string names;
     for (const auto& s : c.geometry.surfaces) names += (names.empty() ? "" : ", ") + s.name;
+    std::set<std::string> named;
     auto known = [&](const Node& n) {
       if (!n.has("surface")) return;
-      const std::string want = n["surface"].text();
-      for (const auto& s : c.geometry.surfaces)
-        if (s.name == want) return;
-      n["surface"].fail("a surface of the geometry (" + names + ")", "'" + want + "'");
+      const Node sf = n["surface"];
+      const std::size_t count = sf.node.IsSequence() ? sf.node.size() : 1;
+      for (std::size_t k = 0; k < count; ++k) {
+        const Node one = sf.node.IsSequence() ? sf.at(k) : sf;
+        const std::string want = one.text();
+        bool found = false;
+        for (const auto& s : c.geometry.surfaces) found = found || s.name == want;
+        if (!found) one.fail("a surface of the geometry (" + names + ")", "'" + want + "'");
+        named.insert(want);
+      }
     };
     const Node st = top["structure"];
-    for (const char* list : {"axes", "splines"})
+    for (const char* list : {"axes", "splines", "attach"})
       if (st.has(list) && st[list].node.IsSequence())
         for (std::size_t i = 0; i < st[list].node.size(); ++i) known(st[list].at(i));
+    std::string loose;
+    for (const auto& s : c.geometry.surfaces)
+      if (!named.count(s.name)) loose += (loose.empty() ? "'" : ", '") + s.name + "'";
+    if (!loose.empty())
+      st.fail("every lifting surface carried by the structure: an axis' surface (a name or a list), a plate spline, "
+              "or attach: [{surface, at (or grid)}] (rigid on that node, its loads into it)",
+              loose + " carried by nothing");
   }
   if (top.has("mass")) c.mass = read_mass(top["mass"], c.units);
   if (top.has("corrections")) read_corrections(top["corrections"], base, c);

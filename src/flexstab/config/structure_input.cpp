@@ -156,6 +156,48 @@ DynamicsInput read_dynamics(const Node& d) {
   return out;
 }
 
+/// The unit system of a deck: `units:` of its mapping, else the case's.
+core::UnitSystem deck_units(const Node& n, const core::UnitSystem& u) {
+  if (!n.node.IsMap() || !n.has("units")) return u;
+  try {
+    return core::unit_system(n["units"].text());
+  } catch (const std::invalid_argument&) {
+    n["units"].fail(std::string("one of ") + core::unit_system_names() + " (the deck's consistent units)", n["units"].found());
+  }
+}
+
+/// `attach:` entries: a surface riding rigidly on one node; `image` absent: both sides
+/// (the image on `image_node_of`'s node), true: the image only, false: the surface as written.
+void read_attachments(const Node& top, StructureInput& out, const std::function<std::pair<int, int>(const Node&)>& node_of,
+                      const char* node_key) {
+  if (!top.has("attach")) return;
+  const Node at = top["attach"];
+  if (!at.node.IsSequence() || at.node.size() == 0) at.fail("a list of {surface, " + std::string(node_key) + "}", at.found());
+  for (std::size_t i = 0; i < at.node.size(); ++i) {
+    const Node a = at.at(i);
+    a.only({"surface", node_key, "image"});
+    structure::RigidAttachment r;
+    r.surface = a["surface"].text();
+    r.line = a.line();
+    const auto [node, image] = node_of(a[node_key]);
+    r.node = node;
+    if (a.has("image")) {
+      r.side = a["image"].flag() ? -1 : +1;
+      if (r.side < 0) r.node = image;
+      out.loading.rigid.push_back(r);
+    } else if (image != node) {
+      // A node on a mirrored axis: the surface on it, its image on the image node.
+      r.side = +1;
+      out.loading.rigid.push_back(r);
+      r.side = -1, r.node = image;
+      out.loading.rigid.push_back(r);
+    } else {
+      r.side = 0;
+      out.loading.rigid.push_back(r);
+    }
+  }
+}
+
 }  // namespace
 
 StructureInput read_imported(const Node& top, const core::UnitSystem& u, StructureInput& out) {
@@ -163,27 +205,37 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     if (top.has(k)) top[k].fail("no elastic axes, joints or masses beside an imported model", "both");
   if (top.has("nastran") && top.has("external")) top["external"].fail("either nastran or external", "both");
   const std::filesystem::path base = std::filesystem::path(top.file).parent_path();
-  std::function<int(const Node&)> node_of;
+  // A grid id -> (node carrying it, its own position in SI).
+  std::function<std::pair<int, V3>(const Node&)> grid_of;
   if (top.has("nastran")) {
-    if (u.name != "SI") top["nastran"].fail("units: SI with a NASTRAN deck (its units are not converted)", u.name);
-    const std::string path = (base / top["nastran"].text()).string();
-    structure::BulkModel bulk = structure::read_nastran_bulk(path);
+    const Node nas = top["nastran"];
+    std::string file;
+    if (nas.node.IsMap()) {
+      nas.only({"file", "units"});
+      file = nas["file"].text();
+    } else {
+      file = nas.text();
+    }
+    const core::UnitSystem du = deck_units(nas, u);
+    out.deck_units = du.name;
+    const std::string path = (base / file).string();
+    // Converted once here: everything downstream is SI (WTMASS is applied by the reader).
+    const structure::BulkModel bulk = structure::to_si(structure::read_nastran_bulk(path), du);
     out.model = bulk.beam;
     out.warnings = bulk.warnings;
-    out.source = "NASTRAN bulk data " + path;
-    out.axis_surface.assign(static_cast<std::size_t>(out.model.axis_count()), "");
-    out.axis_side.assign(static_cast<std::size_t>(out.model.axis_count()), +1);
-    node_of = [bulk](const Node& n) {
+    out.source = "NASTRAN bulk data " + path + " (" + du.name + ")";
+    grid_of = [bulk](const Node& n) {
       const int id = n.integer();
       const auto it = bulk.grids.find(id);
       if (it == bulk.grids.end()) n.fail("a GRID id of the deck", n.found());
       const int node = it->second.node >= 0 ? it->second.node : it->second.attached_to;
       if (node < 0) n.fail("a GRID on a CBAR/CBEAM or tied to one", n.found());
-      return node;
+      return std::pair<int, V3>{node, it->second.position};
     };
   } else {
-    if (u.name != "SI") top["external"].fail("units: SI with an external model (its units are not converted)", u.name);
     const Node e = top["external"];
+    const core::UnitSystem du = deck_units(e, u);
+    out.deck_units = du.name;
     structure::ExternalModel ext;
     std::string path;
     auto file = [&](const Node& n, const char* key) {
@@ -194,8 +246,8 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
       ext = structure::load_external_hdf5(path);
     } else {
       e.only({"format", "files", "nodes", "nodes_matrix", "dofs", "stiffness", "flexibility", "mass", "mode_shapes",
-              "frequencies_hz", "clamped_node_id"});
-      const std::string format = e["format"].text();
+              "frequencies_hz", "clamped_node_id", "units"});
+      const std::string format = e.has("format") ? e["format"].text() : (e.has("files") ? "op4" : "");
       const int clamped = e.has("clamped_node_id") ? e["clamped_node_id"].integer() : 0;
       if (format == "csv") {
         structure::ExternalCsvFiles f{file(e, "nodes"), file(e, "dofs"), file(e, "stiffness"), file(e, "flexibility"),
@@ -223,15 +275,17 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
         path = f.op4.front();
         ext = structure::load_external_op4(f);
       } else {
-        e["format"].fail("csv or op4 (or a bare HDF5 file name)", e["format"].found());
+        e["format"].fail("csv or op4 (or a bare HDF5 file name)", e.has("format") ? e["format"].found() : "none");
       }
     }
+    ext = structure::to_si(ext, du);
     out.assembled = structure::to_assembled(ext);
-    out.source = "external model " + path;
-    node_of = [ext](const Node& n) {
+    out.source = "external model " + path + " (" + du.name + ")";
+    grid_of = [ext](const Node& n) {
       const int id = n.integer();
       try {
-        return ext.node_index(id);
+        const int k = ext.node_index(id);
+        return std::pair<int, V3>{k, ext.positions[static_cast<std::size_t>(k)]};
       } catch (const std::exception&) {
         n.fail("a node id of the external model", n.found());
       }
@@ -240,30 +294,44 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
   if (top.has("clamp")) {
     const Node c = top["clamp"];
     c.only({"grid"});
-    out.clamp_node = node_of(c["grid"]);
+    out.clamp_node = grid_of(c["grid"]).first;
   }
-  const Node sp = top["splines"];
-  if (!sp.node.IsSequence() || sp.node.size() == 0)
-    sp.fail("a list of plate splines {surface, grids} carrying the lifting surfaces", sp.found());
-  for (std::size_t i = 0; i < sp.node.size(); ++i) {
-    const Node s = sp.at(i);
-    s.only({"surface", "image", "grids", "smoothing"});
-    structure::PlateSplineLoading p;
-    p.surface = s["surface"].text();
-    p.side = s.has("image") && s["image"].flag() ? -1 : +1;
-    p.smoothing = s.has("smoothing") ? non_negative(s["smoothing"], 1.0) : 0.0;
-    p.line = s.line();
-    const Node g = s["grids"];
-    if (!g.node.IsSequence() || g.node.size() < 3) g.fail("a list of at least 3 grid ids (not in one line)", g.found());
-    for (std::size_t k = 0; k < g.node.size(); ++k) p.nodes.push_back(node_of(g.at(k)));
-    out.plates.push_back(p);
+  if (top.has("splines")) {
+    const Node sp = top["splines"];
+    if (!sp.node.IsSequence() || sp.node.size() == 0)
+      sp.fail("a list of plate splines {surface, grids} carrying the lifting surfaces", sp.found());
+    for (std::size_t i = 0; i < sp.node.size(); ++i) {
+      const Node s = sp.at(i);
+      s.only({"surface", "image", "grids", "smoothing"});
+      structure::PlateSplineLoading p;
+      p.surface = s["surface"].text();
+      p.side = s.has("image") && s["image"].flag() ? -1 : +1;
+      p.smoothing = s.has("smoothing") ? non_negative(s["smoothing"], 1.0) : 0.0;
+      p.line = s.line();
+      const Node g = s["grids"];
+      if (!g.node.IsSequence() || g.node.size() < 3) g.fail("a list of at least 3 grid ids (not in one line)", g.found());
+      for (std::size_t k = 0; k < g.node.size(); ++k) {
+        // A grid tied by RBAR/RBE2 keeps its own position and moves with its node.
+        const auto [node, at] = grid_of(g.at(k));
+        p.nodes.push_back(node);
+        p.points.push_back(at);
+      }
+      out.loading.plates.push_back(p);
+    }
   }
+  // A rigid attachment's grid: a grid tied to a node rides on that node (same kinematics).
+  read_attachments(top, out, [&](const Node& n) {
+    const int node = grid_of(n).first;
+    return std::pair<int, int>{node, node};
+  }, "grid");
+  if (!top.has("splines") && !top.has("attach"))
+    top.fail("splines: [{surface, grids}] or attach: [{surface, grid}] carrying the lifting surfaces", "neither");
   return out;
 }
 
 StructureInput read_structure(const std::string& file, const YAML::Node& yaml, const core::UnitSystem& u) {
   const Node top{file, yaml, "case.structure"};
-  top.only({"mass", "axes", "joints", "masses", "clamp", "modes", "dynamics", "nastran", "external", "splines"});
+  top.only({"mass", "axes", "joints", "masses", "clamp", "modes", "dynamics", "nastran", "external", "splines", "attach"});
   StructureInput out;
   out.line = top.line();
   if (top.has("modes")) {
@@ -311,20 +379,34 @@ StructureInput read_structure(const std::string& file, const YAML::Node& yaml, c
       ai.corner_node.push_back(static_cast<int>(axis.nodes.size()) - 1);
     }
     const bool mirror = a.has("mirror") && a["mirror"].flag();
-    const std::string surface = a.has("surface") ? a["surface"].text() : "";
+    std::vector<std::string> surfaces;
+    if (a.has("surface")) {
+      const Node sf = a["surface"];
+      if (sf.node.IsSequence()) {
+        if (sf.node.size() == 0) sf.fail("a surface name or a list of them", "an empty list");
+        for (std::size_t k = 0; k < sf.node.size(); ++k) surfaces.push_back(sf.at(k).text());
+      } else {
+        surfaces.push_back(sf.text());
+      }
+    }
+    // An axis in the plane of symmetry is its own image: it carries both sides of its
+    // surfaces (a fuselage carrying the tail); an axis off the plane carries the surface as
+    // written, and its mirror image (mirror: true) the YDUPLICATE image.
+    bool in_plane = true;
+    for (const auto& x : axis.nodes) in_plane = in_plane && std::abs(x.y()) <= 1e-9 * (1.0 + x.norm());
+    const int line = a.has("surface") ? a["surface"].line() : a.line();
     structure::ElasticAxis image = axis;
     try {
       ai.index = out.model.add_axis(axis);
-      out.axis_surface.push_back(surface);
-      out.axis_side.push_back(+1);
+      for (const auto& sname : surfaces)
+        out.loading.axes.push_back({ai.index, sname, in_plane && !mirror ? 0 : +1, line});
       if (mirror) {
         image.name = axis.name + " (image)";
         for (auto& x : image.nodes) x = reflect(x);
         image.plane_normal = reflect(image.plane_normal);
         for (auto& p : image.elements) p.cg_offset = reflect(p.cg_offset);
         ai.image = out.model.add_axis(image);
-        out.axis_surface.push_back(surface);
-        out.axis_side.push_back(-1);
+        for (const auto& sname : surfaces) out.loading.axes.push_back({ai.image, sname, -1, line});
       }
     } catch (const InputError& e) {
       a.fail("a valid elastic axis", e.what());
@@ -379,7 +461,7 @@ StructureInput read_structure(const std::string& file, const YAML::Node& yaml, c
     if (!ms.node.IsSequence()) ms.fail("a list of concentrated masses", ms.found());
     for (std::size_t i = 0; i < ms.node.size(); ++i) {
       const Node m = ms.at(i);
-      m.only({"name", "at", "mass", "offset", "inertia", "mirror"});
+      m.only({"name", "at", "mass", "offset", "inertia"});
       const auto [ax, nd] = node_of(m["at"]);
       const double mass = positive(m["mass"], u.mass);
       const V3 off = m.has("offset") ? vec(m["offset"], u.length) : V3::Zero();
@@ -393,6 +475,11 @@ StructureInput read_structure(const std::string& file, const YAML::Node& yaml, c
     const auto [ax, nd] = node_of(top["clamp"]);
     out.clamp_node = out.model.global_node({ax->index, nd});
   }
+  read_attachments(top, out, [&](const Node& n) {
+    const auto [ax, nd] = node_of(n);
+    const int node = out.model.global_node({ax->index, nd});
+    return std::pair<int, int>{node, ax->image >= 0 ? out.model.global_node({ax->image, nd}) : node};
+  }, "at");
   return out;
 }
 

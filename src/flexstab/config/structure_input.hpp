@@ -45,16 +45,17 @@ struct StructureInput {
   /// An external model given as matrices (`external: FILE.h5`); then `model` is empty and
   /// this is the structure.
   std::optional<structure::AssembledModel> assembled;
-  /// Surfaces carried by infinite plate splines through structural grids (`splines:`).
-  std::vector<structure::PlateSplineLoading> plates;
   std::vector<std::string> warnings;  ///< from the NASTRAN reader (cards not read ...)
   std::string source = "elastic axes";
   structure::MassFormulation mass = structure::MassFormulation::Consistent;
-  /// Per axis of `model`: the lifting surface whose panels load it ("" for none) and the
-  /// side: +1 the axis as given, -1 its image in y = 0 (built for `mirror: true`), which
-  /// carries the surface's YDUPLICATE image.
-  std::vector<std::string> axis_surface;
-  std::vector<int> axis_side;
+  /// What carries each lifting surface: axes (`surface:` of an axis, one name or a list;
+  /// an axis in the plane of symmetry carries a surface's YDUPLICATE image too, a mirrored
+  /// axis' image carries the image), plate splines (`splines:`), rigid attachments
+  /// (`attach:`). Every surface must be carried (structure::couple).
+  structure::SurfaceLoading loading;
+  /// The deck's unit system (`nastran: {file, units}` or `external: {..., units}`; the case's
+  /// units by default), converted to SI on reading.
+  std::string deck_units;
   /// Global node of the fixed-free reference (the clamp), -1 when none was given.
   int clamp_node = -1;
   int elastic_modes = 10;  ///< free-free elastic modes written to results.h5 and the XDMF

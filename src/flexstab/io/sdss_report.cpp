@@ -90,11 +90,9 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
                      q_text(el->divergence_free_free), q_text(el->divergence_fixed_free), el->clamp_node);
     s += fmt::format("  free-free deflection: largest translation {:.6g} m, largest rotation {:.6g} deg\n",
                      el->max_deflection, el->max_twist * kDegPerRad);
-    if (!el->rigid_surfaces.empty()) {
-      std::string list;
-      for (const auto& n : el->rigid_surfaces) list += (list.empty() ? "" : ", ") + n;
-      s += "  surfaces carried by no elastic axis (rigid): " + list + "\n";
-    }
+    std::string list;
+    for (const auto& n : el->carried_by) list += (list.empty() ? "" : "; ") + n;
+    if (!list.empty()) s += "  surfaces carried by: " + list + "\n";
   }
   std::string head = fmt::format("  {:<24}", "");
   for (const auto& c : cols) head += fmt::format(" {:>14}", c.name.size() > 14 ? c.name.substr(c.name.size() - 14) : c.name);
@@ -236,7 +234,7 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
     j["elastic"] = {{"divergence_free_free_Pa", inf_or(el->divergence_free_free)},
                     {"divergence_fixed_free_Pa", inf_or(el->divergence_fixed_free)},
                     {"clamp_node", el->clamp_node},
-                    {"rigid_surfaces", el->rigid_surfaces},
+                    {"surfaces_carried_by", el->carried_by},
                     {"max_deflection_m", el->max_deflection},
                     {"max_rotation_rad", el->max_twist}};
   }

@@ -87,7 +87,6 @@ std::unique_ptr<FlexibleStructure> structure_stage(const config::StructureInput&
     else count = std::max(count, *std::max_element(d.numbers.begin(), d.numbers.end()));
   }
   f->modes = structure::free_free_modes(f->assembled, count);
-  for (std::size_t a = 0; a < s.axis_surface.size(); ++a) f->loading.push_back({s.axis_surface[a], s.axis_side[a]});
   return f;
 }
 
@@ -128,8 +127,7 @@ MachStage& CasePipeline::mach_stage(double mach) {
   if (flex_) {
     try {
       s.coupling = structure::couple(*s.panels, c_.units.length, flex_->assembled,
-                                     c_.structure->assembled ? nullptr : &c_.structure->model, flex_->loading,
-                                     c_.structure->plates);
+                                     c_.structure->assembled ? nullptr : &c_.structure->model, c_.structure->loading);
     } catch (const InputError& e) {
       throw InputError(c_.file, c_.structure->line, "case.structure", "splines on surfaces of the geometry", e.what());
     }
@@ -208,7 +206,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   analysis::ElasticSummary es;
   es.dynamic_pressure = air->dynamic_pressure;
   es.clamp_node = flex_->clamp;
-  es.rigid_surfaces = s.coupling.rigid_surfaces;
+  es.carried_by = s.coupling.carried_by;
   const double q = air->dynamic_pressure, dq = 1e-4 * std::max(q, 1.0);
   const std::pair<const char*, const Eigen::MatrixXd*> supports[] = {{"SE free-free", &flex_->free_free},
                                                                      {"SE fixed-free", &flex_->fixed_free}};

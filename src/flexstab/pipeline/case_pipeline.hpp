@@ -28,7 +28,6 @@ struct FlexibleStructure {
   Eigen::MatrixXd free_free, fixed_free;
   int clamp = -1;
   structure::NormalModes modes;
-  std::vector<structure::AxisLoading> loading;
 };
 
 /// One Mach number's aerodynamics (and elastic operators when the case is flexible).

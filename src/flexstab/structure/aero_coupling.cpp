@@ -20,53 +20,69 @@ int find_surface(const geometry::PanelSet& ps, const std::string& name, int side
 }  // namespace
 
 AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const AssembledModel& am,
-                             const BeamModel* axes, const std::vector<AxisLoading>& loading,
-                             const std::vector<PlateSplineLoading>& plates) {
-  if (!loading.empty() && (!axes || static_cast<int>(loading.size()) != axes->axis_count()))
-    throw std::invalid_argument("couple: one AxisLoading per axis expected");
-  // Spline of each surface: axes 0.., then plates; a surface may be carried once.
-  std::vector<int> spline_of_surface(ps.surfaces.size(), -1);
-  std::vector<std::string> spline_name;
-  auto claim = [&](const std::string& what, const std::string& surface, int side, int line) {
+                             const BeamModel* axes, const SurfaceLoading& loading) {
+  for (const auto& l : loading.axes)
+    if (!axes || l.axis < 0 || l.axis >= axes->axis_count())
+      throw std::invalid_argument("couple: an axis loading names no axis of the model");
+  const int nodes = static_cast<int>(am.positions.size());
+  for (const auto& r : loading.rigid)
+    if (r.node < 0 || r.node >= nodes)
+      throw InputError("structure", r.line, "attach '" + r.surface + "' node", "a node of the structural model",
+                       std::to_string(r.node));
+  // The carriers in SurfaceLoading's order: axes, plates, rigid attachments.
+  std::vector<std::string> carrier;
+  for (const auto& l : loading.axes) carrier.push_back("axis '" + axes->axis(l.axis).name + "'");
+  for (const auto& p : loading.plates) carrier.push_back("a plate spline (line " + std::to_string(p.line) + ")");
+  for (const auto& r : loading.rigid) carrier.push_back("node " + std::to_string(r.node) + " (rigid)");
+  std::vector<int> carrier_of_surface(ps.surfaces.size(), -1);
+  auto claim_one = [&](int c, const std::string& what, const std::string& surface, int side, int line) {
     const int s = find_surface(ps, surface, side);
     if (s < 0)
       throw InputError("structure", line, what + " surface",
                        side < 0 ? "a surface with YDUPLICATE (the spline carries its image)" : "a surface of the geometry",
                        "'" + surface + "'");
-    if (spline_of_surface[s] >= 0)
-      throw InputError("structure", line, what + " surface", "a surface no other spline carries",
-                       "'" + surface + "' (also on " + spline_name[spline_of_surface[s]] + ")");
-    spline_of_surface[s] = static_cast<int>(spline_name.size());
+    if (carrier_of_surface[s] >= 0)
+      throw InputError("structure", line, what + " surface", "a surface nothing else carries",
+                       "'" + ps.surfaces[s].name + "' (also on " + carrier[carrier_of_surface[s]] + ")");
+    carrier_of_surface[s] = c;
   };
-  for (std::size_t a = 0; a < loading.size(); ++a) {
-    if (!loading[a].surface.empty()) claim("axis '" + axes->axis(static_cast<int>(a)).name + "'", loading[a].surface, loading[a].side, 0);
-    spline_name.push_back("axis '" + axes->axis(static_cast<int>(a)).name + "'");
+  auto claim = [&](int c, const std::string& what, const std::string& surface, int side, int line) {
+    if (side != 0) return claim_one(c, what, surface, side, line);
+    claim_one(c, what, surface, +1, line);
+    if (find_surface(ps, surface, -1) >= 0) claim_one(c, what, surface, -1, line);
+  };
+  int c = 0;
+  for (const auto& l : loading.axes) {
+    claim(c, carrier[static_cast<std::size_t>(c)], l.surface, l.side, l.line);
+    ++c;
   }
-  for (const auto& p : plates) {
-    claim("plate spline", p.surface, p.side, p.line);
-    spline_name.push_back("the plate spline of '" + p.surface + "'");
-  }
-  // Which spline carries each surface (loading with an empty surface claims nothing).
-  std::vector<int> surface_spline(ps.surfaces.size(), -1);
-  for (std::size_t s = 0; s < ps.surfaces.size(); ++s) surface_spline[s] = spline_of_surface[s];
+  for (const auto& p : loading.plates) claim(c++, "plate spline", p.surface, p.side, p.line);
+  for (const auto& r : loading.rigid) claim(c++, "attach", r.surface, r.side, r.line);
+  std::string loose;
+  for (std::size_t s = 0; s < ps.surfaces.size(); ++s)
+    if (carrier_of_surface[s] < 0) loose += (loose.empty() ? "'" : ", '") + ps.surfaces[s].name + "'";
+  if (!loose.empty())
+    throw InputError("structure", 0, "surfaces",
+                     "every lifting surface carried by the structure: an axis' surface, a plate spline, or attach: "
+                     "{surface, node} (rigid, its loads into that node)",
+                     loose + " carried by nothing");
 
   const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
-  const Eigen::Index full = 6 * static_cast<Eigen::Index>(am.positions.size());
+  const Eigen::Index full = 6 * static_cast<Eigen::Index>(nodes);
   Eigen::MatrixXd rot = Eigen::MatrixXd::Zero(3 * n, full), tra = Eigen::MatrixXd::Zero(3 * n, full),
                   trc = Eigen::MatrixXd::Zero(3 * n, full);
   AeroStructureCoupling out;
   out.panel_axis.assign(ps.size(), -1);
   for (std::size_t s = 0; s < ps.surfaces.size(); ++s)
-    if (surface_spline[s] < 0) out.rigid_surfaces.push_back(ps.surfaces[s].name);
-  // Panels of each spline.
-  std::vector<std::vector<Eigen::Index>> members(spline_name.size());
+    out.carried_by.push_back(ps.surfaces[s].name + ": " + carrier[carrier_of_surface[s]]);
+  std::vector<std::vector<Eigen::Index>> members(carrier.size());
   for (Eigen::Index i = 0; i < n; ++i) {
-    const int sp = surface_spline[ps.strips[ps.strip[i]].surface];
-    if (sp < 0) continue;
+    const int sp = carrier_of_surface[ps.strips[ps.strip[i]].surface];
     out.panel_axis[i] = sp;
     members[sp].push_back(i);
   }
-  for (std::size_t sp = 0; sp < spline_name.size(); ++sp) {
+  const std::size_t first_plate = loading.axes.size(), first_rigid = first_plate + loading.plates.size();
+  for (std::size_t sp = 0; sp < carrier.size(); ++sp) {
     const auto& idx = members[sp];
     if (idx.empty()) continue;
     std::vector<Vec3> cps, cen;
@@ -74,10 +90,11 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
       cps.push_back(ps.control_point(i) * scale);
       cen.push_back(ps.centroid(i) * scale);
     }
-    if (sp < loading.size()) {
+    if (sp < first_plate) {
       // Beam spline over the axis: columns over every node of the model.
-      const BeamSpline r = beam_spline(*axes, static_cast<int>(sp), cps);
-      const BeamSpline t = beam_spline(*axes, static_cast<int>(sp), cen);
+      const int axis = loading.axes[sp].axis;
+      const BeamSpline r = beam_spline(*axes, axis, cps);
+      const BeamSpline t = beam_spline(*axes, axis, cen);
       for (std::size_t k = 0; k < idx.size(); ++k) {
         rot.middleRows(3 * idx[k], 3) = r.point_rotation(static_cast<int>(k));
         tra.middleRows(3 * idx[k], 3) = t.point_translation(static_cast<int>(k));
@@ -85,17 +102,41 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
       }
       continue;
     }
+    if (sp >= first_rigid) {
+      // Rigid on node N: u(P) = u(N) + theta(N) x (P - N) = u(N) - [P - N]x theta(N).
+      const int node = loading.rigid[sp - first_rigid].node;
+      const Vec3 N = am.positions[node];
+      auto cross = [](const Vec3& d) {
+        Mat3 X;
+        X << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
+        return X;
+      };
+      for (std::size_t k = 0; k < idx.size(); ++k) {
+        const Eigen::Index row = 3 * idx[k], col = 6 * node;
+        rot.block(row, col + 3, 3, 3) = Mat3::Identity();
+        tra.block(row, col, 3, 3) = Mat3::Identity();
+        tra.block(row, col + 3, 3, 3) = -cross(cen[k] - N);
+        trc.block(row, col, 3, 3) = Mat3::Identity();
+        trc.block(row, col + 3, 3, 3) = -cross(cps[k] - N);
+      }
+      continue;
+    }
     // Plate spline: the plane through the grids' centroid, normal the surface's mean panel
     // normal, x streamwise; w along the normal.
-    const PlateSplineLoading& pl = plates[sp - loading.size()];
-    std::vector<Vec3> grid;
+    const PlateSplineLoading& pl = loading.plates[sp - first_plate];
+    if (!pl.points.empty() && pl.points.size() != pl.nodes.size())
+      throw std::invalid_argument("couple: a plate spline's points are one per node");
+    std::vector<Vec3> grid, offset;
     Vec3 origin = Vec3::Zero(), normal = Vec3::Zero();
-    for (int node : pl.nodes) {
-      if (node < 0 || node >= static_cast<int>(am.positions.size()))
+    for (std::size_t g = 0; g < pl.nodes.size(); ++g) {
+      const int node = pl.nodes[g];
+      if (node < 0 || node >= nodes)
         throw InputError("structure", pl.line, "plate spline of '" + pl.surface + "' nodes",
                          "nodes of the structural model", std::to_string(node));
-      grid.push_back(am.positions[node]);
-      origin += am.positions[node];
+      const Vec3 G = pl.points.empty() ? am.positions[node] : pl.points[g];
+      grid.push_back(G);
+      offset.push_back(G - am.positions[node]);
+      origin += G;
     }
     if (!grid.empty()) origin /= static_cast<double>(grid.size());
     for (const auto i : idx) normal += ps.normal(i) * ps.area[i];
@@ -107,26 +148,25 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
     const Vec3 ex = (Vec3::UnitX() - nn * nn.x()).normalized();
     const Vec3 ey = nn.cross(ex);
     const Eigen::Index m = static_cast<Eigen::Index>(idx.size());
-    for (Eigen::Index k = 0; k < m; ++k)
-      for (std::size_t g = 0; g < pl.nodes.size(); ++g) {
-        const Eigen::Index col = 6 * pl.nodes[g];
-        const Eigen::Index gi = static_cast<Eigen::Index>(g);
-        // w_s = n . u of the grid; theta = (dw/dy) ex - (dw/dx) ey at the control point.
-        rot.block(3 * idx[k], col, 3, 3) += (ex * ips.dGdy(k, gi) - ey * ips.dGdx(k, gi)) * nn.transpose();
-        tra.block(3 * idx[k], col, 3, 3) += nn * ips.G(m + k, gi) * nn.transpose();
-        trc.block(3 * idx[k], col, 3, 3) += nn * ips.G(k, gi) * nn.transpose();
+    for (std::size_t g = 0; g < pl.nodes.size(); ++g) {
+      // w_s = n . u(G) = n . u(N) + (d x n) . theta(N), d = G - N (0 for a grid on a node).
+      Eigen::Matrix<double, 1, 6> wn;
+      wn << nn.transpose(), offset[g].cross(nn).transpose();
+      const Eigen::Index col = 6 * pl.nodes[g];
+      const Eigen::Index gi = static_cast<Eigen::Index>(g);
+      for (Eigen::Index k = 0; k < m; ++k) {
+        // theta = (dw/dy) ex - (dw/dx) ey at the control point.
+        rot.block(3 * idx[k], col, 3, 6) += (ex * ips.dGdy(k, gi) - ey * ips.dGdx(k, gi)) * wn;
+        tra.block(3 * idx[k], col, 3, 6) += nn * ips.G(m + k, gi) * wn;
+        trc.block(3 * idx[k], col, 3, 6) += nn * ips.G(k, gi) * wn;
       }
+    }
   }
   const Eigen::MatrixXd T = am.expansion();
   out.rotation = rot * T;
   out.translation = tra * T;
   out.control_translation = trc * T;
   return out;
-}
-
-AeroStructureCoupling couple_axes(const geometry::PanelSet& ps, double scale, const BeamModel& model,
-                                  const AssembledModel& am, const std::vector<AxisLoading>& loading) {
-  return couple(ps, scale, am, &model, loading, {});
 }
 
 Eigen::MatrixXd AeroStructureCoupling::incidence(const geometry::PanelSet& ps) const {

@@ -14,7 +14,7 @@
 // spline reproduces exactly (rigid-body motion). The rotation map at the control points
 // gives the change of flow incidence.
 //
-// Points of a surface that no spline carries stay rigid (they move with the body axes).
+// Every surface is carried: by an axis, a plate spline, or rigidly by one node.
 #pragma once
 #include <Eigen/Dense>
 #include <string>
@@ -26,11 +26,45 @@
 
 namespace flexstab::structure {
 
-/// Which surface loads each axis of the model: by surface name (PanelSet's Surface::name)
-/// and side: +1 the surface as written, -1 its YDUPLICATE image.
+/// A lifting surface carried by elastic axis `axis` of the model through the beam spline.
+/// side: +1 the surface as written, -1 its YDUPLICATE image, 0 both (the image where the
+/// surface has one: an axis in the plane of symmetry, a fuselage carrying a tail).
 struct AxisLoading {
-  std::string surface;  ///< "" = the axis carries no panels
+  int axis = 0;
+  std::string surface;
   int side = +1;
+  int line = 0;  ///< input line, for errors
+};
+
+/// A surface riding rigidly on one structural node N: every point P moves as
+/// u(P) = u(N) + theta(N) x (P - N), turns with theta(N), and its loads go into N (so the
+/// free-free inertia relief balances them). side as AxisLoading's.
+struct RigidAttachment {
+  std::string surface;
+  int side = 0;
+  int node = 0;  ///< global node index (AssembledModel::positions)
+  int line = 0;
+};
+
+/// A surface carried by an infinite plate spline through structural grids.
+struct PlateSplineLoading {
+  std::string surface;
+  int side = +1;            ///< +1 the surface as written, -1 its YDUPLICATE image
+  std::vector<int> nodes;   ///< global node indices (AssembledModel::positions) of the grids
+  /// The grids' own positions, one per node (empty: the nodes' positions). A grid tied by a
+  /// rigid link (RBAR, RBE2) to node N sits at its own point G and moves as
+  /// u(G) = u(N) + theta(N) x (G - N): the spline passes through G, not through N.
+  std::vector<Vec3> points;
+  double smoothing = 0.0;   ///< SurfaceSplineOptions::smoothing
+  int line = 0;             ///< input line, for errors
+};
+
+/// How the structure carries the lifting surfaces: every surface (and every YDUPLICATE
+/// image) by exactly one of these.
+struct SurfaceLoading {
+  std::vector<AxisLoading> axes;
+  std::vector<PlateSplineLoading> plates;
+  std::vector<RigidAttachment> rigid;
 };
 
 struct AeroStructureCoupling {
@@ -41,8 +75,11 @@ struct AeroStructureCoupling {
   /// 3 n x dofs: translation u at each panel's control point (the elastic motion's
   /// normalwash, translation_incidence).
   Eigen::MatrixXd control_translation;
-  std::vector<int> panel_axis;       ///< spline carrying each panel (axes first, then plates), -1 = rigid
-  std::vector<std::string> rigid_surfaces;  ///< surfaces no axis carries
+  /// What carries each panel: its index among the axis loadings, then the plate splines,
+  /// then the rigid attachments (SurfaceLoading's order).
+  std::vector<int> panel_axis;
+  /// "surface: what carries it" for every surface, in panel-set order (for the report).
+  std::vector<std::string> carried_by;
 
   /// d(rhs_i)/dq, n x dofs: the flow incidence added by the elastic rotation of the
   /// effective normal, e_i -> e_i + theta_i x e_i, in the free stream w = x
@@ -57,26 +94,12 @@ struct AeroStructureCoupling {
   Eigen::MatrixXd load(const geometry::PanelSet& panels, double length_scale) const;
 };
 
-/// A surface carried by an infinite plate spline through structural nodes.
-struct PlateSplineLoading {
-  std::string surface;
-  int side = +1;            ///< +1 the surface as written, -1 its YDUPLICATE image
-  std::vector<int> nodes;   ///< global node indices (AssembledModel::positions) of the grids
-  double smoothing = 0.0;   ///< SurfaceSplineOptions::smoothing
-  int line = 0;             ///< input line, for errors
-};
-
 /// Build the coupling. Panel coordinates are in geometry units and are multiplied by
-/// `length_scale` (m per geometry unit) to meet the structure (SI). `axes` (may be null
-/// when `loading` is empty) has one `loading` entry per axis. A surface may be carried by
-/// one spline only. InputError when a named surface is not in the panel set.
+/// `length_scale` (m per geometry unit) to meet the structure (SI). `axes` may be null when
+/// loading.axes is empty. InputError when a named surface is not in the panel set, when a
+/// surface is carried twice, and when a surface is carried by nothing (its loads would never
+/// reach the structure: a free-free airplane would fly without them in its inertia relief).
 AeroStructureCoupling couple(const geometry::PanelSet& panels, double length_scale, const AssembledModel& assembled,
-                             const BeamModel* axes, const std::vector<AxisLoading>& loading,
-                             const std::vector<PlateSplineLoading>& plates);
-
-/// Elastic axes only.
-AeroStructureCoupling couple_axes(const geometry::PanelSet& panels, double length_scale,
-                                  const BeamModel& model, const AssembledModel& assembled,
-                                  const std::vector<AxisLoading>& loading);
+                             const BeamModel* axes, const SurfaceLoading& loading);
 
 }  // namespace flexstab::structure

@@ -90,4 +90,24 @@ void BeamModel::add_joint(NodeRef master, NodeRef slave) {
   joints_.push_back({m, s});
 }
 
+BeamModel to_si(const BeamModel& m, const core::UnitSystem& u) {
+  BeamModel out;
+  std::vector<NodeRef> ref;  // global node -> (axis, node): nodes are numbered axis by axis
+  for (int a = 0; a < m.axis_count(); ++a) {
+    ElasticAxis axis = m.axis(a);
+    for (auto& x : axis.nodes) x *= u.length;
+    for (auto& p : axis.elements) {
+      p.EI1 *= u.stiffness(), p.EI2 *= u.stiffness(), p.GJ *= u.stiffness(), p.EA *= u.force;
+      p.mass_per_length *= u.mass_per_length();
+      p.pitch_inertia *= u.inertia_per_length();
+      p.cg_offset *= u.length;
+    }
+    for (int k = 0; k < static_cast<int>(axis.nodes.size()); ++k) ref.push_back({a, k});
+    out.add_axis(std::move(axis));
+  }
+  for (const auto& c : m.masses()) out.add_mass(ref.at(c.node), c.mass * u.mass, c.offset * u.length, c.inertia * u.inertia());
+  for (const auto& j : m.joints()) out.add_joint(ref.at(j.master), ref.at(j.slave));
+  return out;
+}
+
 }  // namespace flexstab::structure

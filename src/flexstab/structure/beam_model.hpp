@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "flexstab/core/units.hpp"
+
 namespace flexstab::structure {
 
 using Vec3 = Eigen::Vector3d;
@@ -107,5 +109,11 @@ class BeamModel {
   std::vector<ConcentratedMass> masses_;
   std::vector<Joint> joints_;
 };
+
+/// The model converted from a consistent unit system (a NASTRAN deck's: lengths, masses
+/// and forces in `units`, WTMASS already applied to every mass) to SI: positions and
+/// offsets by the length factor L, EI and GJ by F L^2, EA by F, mass per length by m / L,
+/// pitch inertia per length by m L, concentrated masses by m and their inertias by m L^2.
+BeamModel to_si(const BeamModel& model, const core::UnitSystem& units);
 
 }  // namespace flexstab::structure

@@ -279,6 +279,21 @@ AssembledModel to_assembled(const ExternalModel& m) {
   return a;
 }
 
+ExternalModel to_si(const ExternalModel& m, const core::UnitSystem& u) {
+  ExternalModel out = m;
+  const auto dofs = m.dof_list();
+  Eigen::VectorXd D(static_cast<Eigen::Index>(dofs.size()));
+  for (std::size_t k = 0; k < dofs.size(); ++k) D(static_cast<Eigen::Index>(k)) = dofs[k].component < 3 ? u.length : 1.0;
+  const Eigen::VectorXd Dinv = D.cwiseInverse();
+  for (auto& x : out.positions) x *= u.length;
+  const double energy = u.force * u.length, kinetic = u.mass * u.length * u.length;
+  if (m.stiffness.size()) out.stiffness = energy * Dinv.asDiagonal() * m.stiffness * Dinv.asDiagonal();
+  if (m.flexibility.size()) out.flexibility = (D.asDiagonal() * m.flexibility * D.asDiagonal()) / energy;
+  if (m.mass.size()) out.mass = kinetic * Dinv.asDiagonal() * m.mass * Dinv.asDiagonal();
+  if (m.mode_shapes.size() && m.mode_shapes.rows() == D.size()) out.mode_shapes = D.asDiagonal() * m.mode_shapes;
+  return out;
+}
+
 Eigen::MatrixXd read_csv_matrix(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "file", "a readable CSV file", "cannot open");

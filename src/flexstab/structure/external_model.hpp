@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "flexstab/core/units.hpp"
 #include "flexstab/structure/beam_assembly.hpp"
 
 namespace flexstab::structure {
@@ -63,6 +64,14 @@ struct ExternalModel {
 /// a flexibility model is converted to its free-free stiffness (see the header comment):
 /// AnalysisError if the restrained flexibility is not positive definite.
 AssembledModel to_assembled(const ExternalModel& m);
+
+/// The model converted from a consistent unit system (`units`: lengths, masses, forces;
+/// masses already in that system's mass unit) to SI. With D = diag(L for a translation DOF,
+/// 1 for a rotation), u_SI = D u: the stiffness becomes F L D^-1 K D^-1 and the mass
+/// m L^2 D^-1 M D^-1 (the strain and kinetic energies, F L and m L^2 / s^2 per unit, are
+/// unchanged), the flexibility D G D / (F L), the mode shapes D Phi; positions scale by L and
+/// frequencies do not change.
+ExternalModel to_si(const ExternalModel& model, const core::UnitSystem& units);
 
 /// A matrix from a CSV file: one matrix per file, rows on lines, values separated by commas;
 /// blank lines and lines starting with '#' are skipped. InputError (file, line) on a value

@@ -437,13 +437,25 @@ void read_card(Deck& d, const Card& c) {
     r.card = n;
     r.eid = element_id(d, c);
     const int ga = c.integer(1, "GA"), gb = c.integer(2, "GB");
-    const std::string cna = c.text(3), cnb = c.text(4), cma = c.text(5), cmb = c.text(6);
+    const std::string cna = c.text(3), cnb = c.text(4);
+    std::string cma = c.text(5), cmb = c.text(6);
+    auto none = [](const std::string& s) { return s.empty() || s == "0"; };
+    // QRG RBAR, remark: with CMA and CMB both zero or blank, every DOF not in CNA and CNB is
+    // dependent (so RBAR EID GA GB 123456 makes GB's six DOFs dependent on GA).
+    if (none(cma) && none(cmb)) {
+      auto complement = [](const std::string& s) {
+        std::string t;
+        for (char d : std::string("123456"))
+          if (s.find(d) == std::string::npos) t += d;
+        return t;
+      };
+      cma = complement(cna == "0" ? "" : cna), cmb = complement(cnb == "0" ? "" : cnb);
+    }
     auto all = [](const std::string& s) {
       std::string t = s;
       std::sort(t.begin(), t.end());
       return t == "123456";
     };
-    auto none = [](const std::string& s) { return s.empty() || s == "0"; };
     if (all(cna) && none(cnb) && none(cma) && all(cmb)) r.independent = ga, r.dependent = {gb};
     else if (none(cna) && all(cnb) && all(cma) && none(cmb)) r.independent = gb, r.dependent = {ga};
     else
@@ -801,6 +813,13 @@ BulkModel read_nastran_bulk(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   return parse_nastran_bulk(ss.str(), path);
+}
+
+BulkModel to_si(const BulkModel& deck, const core::UnitSystem& units) {
+  BulkModel out = deck;
+  out.beam = to_si(deck.beam, units);
+  for (auto& [id, g] : out.grids) g.position *= units.length;
+  return out;
 }
 
 }  // namespace flexstab::structure

@@ -64,4 +64,10 @@ BulkModel read_nastran_bulk(const std::string& path);
 /// The same from text; `source` names it in messages.
 BulkModel parse_nastran_bulk(const std::string& text, const std::string& source);
 
+/// The model in SI from a deck written in `units` (a consistent system: WTMASS must already
+/// make its masses that system's mass unit, e.g. lbf s^2/in for a deck in inches whose
+/// masses are in pounds with WTMASS = 1/386.0886): the beam by structure::to_si, the grid
+/// positions by the length factor.
+BulkModel to_si(const BulkModel& deck, const core::UnitSystem& units);
+
 }  // namespace flexstab::structure
