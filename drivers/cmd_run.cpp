@@ -92,6 +92,7 @@ void add_run_command(CLI::App& app, Action& action) {
           }
           report += "\n";
           r.columns = ca.columns;
+          r.moment_reference = ca.header.moment_reference, r.cg_reference = ca.header.cg_reference;
           r.deflection_free_free = ca.deflection_free_free;
           r.deflection_fixed_free = ca.deflection_fixed_free;
         }

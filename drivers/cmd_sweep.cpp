@@ -84,7 +84,7 @@ std::vector<nlohmann::json> solve_mach(const config::CaseInput& c, const std::ve
       auto r = record_inputs(*ci);
       try {
         std::vector<std::string> settings;
-        for (const auto& [n, v] : ci->controls_deg) settings.push_back(n + "=" + std::to_string(v));
+        for (const auto& [n, v] : ci->controls_deg) settings.push_back(n + "=" + fmt::format("{:.17g}", v));
         analysis::FlightCondition fc{ci->alpha_deg * deg, ci->beta_deg * deg, ci->phat, ci->qhat, ci->rhat, {}};
         fc.delta = config::parse_control_settings(settings, ps.control_names, c.file + ": sweep.controls");
         const pipeline::ConditionAnalysis ca = analysis.analyse(*ci);

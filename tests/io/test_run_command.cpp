@@ -225,6 +225,11 @@ TEST(RunCommand, FlexibleTransportGivesTrimmedRigidAndStaticElasticColumns) {
                fx = cols[2]["derivatives"]["CL_alpha"];
   EXPECT_LT(ff, rigid);
   EXPECT_LT(fx, ff);
+  // Each column's zero-angle terms: the elastic ones deformed by the zero-angle (camber and
+  // incidence) lift at the condition's q, which the swept wing washes out too.
+  for (const auto& c : cols) EXPECT_EQ(c["at_zero"].size(), 6u);
+  EXPECT_LT(cols[1]["at_zero"]["CL"].get<double>(), cols[0]["at_zero"]["CL"].get<double>());
+  EXPECT_GT(cols[1]["at_zero"]["CL"].get<double>(), 0.5 * cols[0]["at_zero"]["CL"].get<double>());
   // The fuselage axis carries the tail (both halves) and the fin: the report says so.
   EXPECT_NE(r.output.find("Horizontal tail (YDUP): axis 'fuselage'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("Fin: axis 'fuselage'"), std::string::npos);

@@ -265,3 +265,62 @@ TEST(CasePipeline, SameAirplaneInFeetAndSlugsTrimsAndFliesAsInSi) {
     EXPECT_LE(std::abs(cb.dynamics->longitudinal->roots[k] - ca.dynamics->longitudinal->roots[k]),
               1e-5 * std::abs(ca.dynamics->longitudinal->roots[k]));
 }
+
+// moment_reference: the derivatives of a trimmed airplane (c.g. at x = 0.3) reported about
+// the geometry's point (x = 0.25) are those of the same airplane analysed with no mass
+// model, whose moments and rates are about that point, at the trimmed state: an independent
+// path (fresh unit solutions about the point instead of the c.g. model recombined by
+// CoefficientModel::moved), to 1e-10. Transfer check (moments about P = about the c.g. +
+// (r_cg - r_P) x F): Cm_alpha moves by about -(x_cg - x_P)/c CL_alpha (small alpha, 2%).
+TEST(CasePipeline, DerivativesAboutAGivenMomentReferenceAreTheAirplanesAboutThatPoint) {
+  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-moments";
+  fs::create_directories(dir);
+  const std::string geometry = R"(geometry:
+  sref: 10
+  cref: 1
+  bref: 10
+  ref: [0.25, 0, 0]
+  surfaces:
+    - {name: wing, nchord: 4, yduplicate: 0.0, sections: [{xle: [0, 0, 0], chord: 1, nspan: 8}, {xle: [0.2, 5, 0.3], chord: 1}]}
+    - {name: tail, nchord: 4, yduplicate: 0.0, sections: [{xle: [4, 0, 0], chord: 0.8, nspan: 4, controls: [{name: elevator, xhinge: 0.7}]}, {xle: [4, 1.5, 0], chord: 0.8, controls: [{name: elevator, xhinge: 0.7}]}]}
+)";
+  auto write = [&](const std::string& name, const std::string& rest) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << "title: moments\n" << geometry << rest;
+    return config::read_case(p.string());
+  };
+  const auto about = write("about.yaml", R"(moment_reference: geometry
+mass: {mass: 600, cg: [0.3, 0, 0], inertia: {Ixx: 2000, Iyy: 1500, Izz: 3300, Ixz: 0}}
+conditions:
+  - {name: c, mach: 0.2, altitude: 1000, trim: {pitch_control: elevator}}
+)");
+  pipeline::CasePipeline a(about, nullptr);
+  const auto ra = a.analyse(about.conditions.front());
+  const auto& col = ra.columns.at(0);
+  ASSERT_TRUE(col.about_moment_point);
+  const auto& st = col.stability.condition;
+  const auto plain = write("plain.yaml", fmt::format(R"(conditions:
+  - {{name: c, mach: 0.2, altitude: 1000, alpha: {:.17g}, controls: {{elevator: {:.17g}}}}}
+)", st.alpha * 180.0 / M_PI, st.delta.at(0) * 180.0 / M_PI));
+  pipeline::CasePipeline b(plain, nullptr);
+  const auto rb = b.analyse(plain.conditions.front());
+  // Act
+  const auto& got = col.reported();
+  const auto& want = rb.columns.at(0).stability;
+  // Assert
+  EXPECT_EQ(ra.header.moment_reference, (std::array<double, 3>{0.25, 0, 0}));
+  EXPECT_EQ(ra.header.cg_reference, (std::array<double, 3>{0.3, 0, 0}));
+  const double scale = want.derivatives.value.cwiseAbs().maxCoeff();
+  EXPECT_LT((got.derivatives.value - want.derivatives.value).cwiseAbs().maxCoeff(), 1e-10 * scale);
+  EXPECT_NEAR(got.at_zero.Cm, want.at_zero.Cm, 1e-10);
+  EXPECT_NEAR(got.coefficients.Cm, want.coefficients.Cm, 1e-10);
+  ASSERT_TRUE(got.rate_derivatives && want.rate_derivatives);
+  EXPECT_LT((got.rate_derivatives->value - want.rate_derivatives->value).cwiseAbs().maxCoeff(),
+            1e-10 * want.rate_derivatives->value.cwiseAbs().maxCoeff());
+  // The trim is about the c.g.: Cm 0 there, not about the point.
+  EXPECT_LT(std::abs(col.stability.coefficients.Cm), 1e-9);
+  EXPECT_GT(std::abs(got.coefficients.Cm), 1e-3);
+  const double dcm = got.derivatives.get("Cm", "alpha") - col.stability.derivatives.get("Cm", "alpha");
+  const double expect = -(0.3 - 0.25) / 1.0 * col.stability.derivatives.get("CL", "alpha");
+  EXPECT_NEAR(dcm, expect, 0.02 * std::abs(expect));
+}

@@ -4,12 +4,39 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "flexstab/parallel/communicator.hpp"
 #include "flexstab/parallel/thread_policy.hpp"
 
+extern char** environ;
+
+namespace {
+std::set<std::string> environment_names() {
+  std::set<std::string> out;
+  for (char** e = environ; *e; ++e) {
+    const std::string kv(*e);
+    out.insert(kv.substr(0, kv.find('=')));
+  }
+  return out;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  const std::set<std::string> before = environment_names();
   flexstab::parallel::MpiSession session(&argc, &argv);
+  // A test that starts the flexstab executable (std::system) must not hand it the variables
+  // MPI_Init set for this process (Open MPI's singleton: PMIX_RANK, PMIX_SERVER_URI*,
+  // OMPI_MCA_ess=singleton, ...): with them the child joins this process' PMIx session as a
+  // second rank 0 instead of starting its own (under ASan its leak check then dies at exit).
+  // They are only read by MPI_Init, so they are removed once it has run.
+  std::vector<std::string> added;
+  for (const auto& name : environment_names())
+    if (!before.count(name)) added.push_back(name);
+  for (const auto& name : added) unsetenv(name.c_str());
   flexstab::parallel::apply_eigen_thread_policy();
   ::testing::InitGoogleTest(&argc, argv);
   const auto world = flexstab::parallel::Communicator::world();

@@ -157,6 +157,10 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
   if (r.trim) target.flight_path = r.trim->flight_path, target.thrust.reset();
   r.stability = m.analyse(fc);
   r.dcp = m.pressures(fc);
+  // The model moved to the point (moments and rates about it, CoefficientModel::moved:
+  // exact, the same unit solutions recombined) at the same state.
+  if (in.moment_point && (*in.moment_point - m.reference().point).norm() > 0.0)
+    r.about_moment_point = m.moved(*in.moment_point).analyse(fc);
   if (r.trim) {
     r.statics = static_stability(m, target, *r.trim, mass->mass, air->density.value_or(0.0), model_dq, in.dq);
   } else if (r.stability.x_np) {

@@ -54,6 +54,11 @@ struct ColumnResult {
   Eigen::VectorXd dcp;                ///< lifting pressures at the condition
   std::vector<std::string> notes;
   int linearizations = 0;             ///< re-linearizations of an elastic model (0: none needed)
+  /// The same state with moments and rates about the case's moment reference point
+  /// (ColumnInputs::moment_point), when it is not the c.g.: what the reports print.
+  /// `stability` (about the c.g.) is what the trim, static margins and dynamics use.
+  std::optional<StabilityResult> about_moment_point;
+  const StabilityResult& reported() const { return about_moment_point ? *about_moment_point : stability; }
 };
 
 struct ColumnInputs {
@@ -70,6 +75,8 @@ struct ColumnInputs {
   /// and trim re-linearizes at each trimmed state until the state stops moving; the tables
   /// are then those of the model linearized at the final state.
   std::function<CoefficientModel(const FlightCondition&)> linearized, linearized_at_dq;
+  /// Report moments about this point (geometry units) too: ColumnResult::about_moment_point.
+  std::optional<Eigen::Vector3d> moment_point;
 };
 
 /// What an SD&SS report says about the elastic solution of the condition (absent: rigid only).
@@ -91,7 +98,11 @@ struct ConditionHeader {
   std::optional<double> altitude, density, speed;  ///< SI
   double dynamic_pressure = 0;                     ///< Pa (0: not given)
   std::optional<double> mass;                      ///< kg
-  std::array<double, 3> moment_reference{0, 0, 0}; ///< geometry units
+  /// Geometry units: the point the reported moments and derivatives are about, and the
+  /// c.g. the trim, the static margins and the dynamics are about (the same unless the
+  /// case gives a moment_reference).
+  std::array<double, 3> moment_reference{0, 0, 0};
+  std::array<double, 3> cg_reference{0, 0, 0};
   std::vector<std::string> controls;
 };
 

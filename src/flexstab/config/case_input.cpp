@@ -411,7 +411,7 @@ CaseInput read_case(const std::string& path) {
   c.file = path;
   const Node top{c.file, root, "case"};
   top.only({"title", "units", "geometry", "skip_bodies", "paneling", "conditions", "sweep", "output",
-            "solution", "structure", "mass", "corrections", "nonlinear"});
+            "solution", "structure", "mass", "corrections", "nonlinear", "moment_reference"});
   if (top.has("units")) {
     try {
       c.units = core::unit_system(top["units"].text());
@@ -495,6 +495,22 @@ CaseInput read_case(const std::string& path) {
               loose + " carried by nothing");
   }
   if (top.has("mass")) c.mass = read_mass(top["mass"], c.units);
+  if (top.has("moment_reference")) {
+    const Node m = top["moment_reference"];
+    if (m.node.IsScalar()) {
+      if (m.text() == "cg") {
+        // the default, said explicitly
+      } else if (m.text() == "geometry") {
+        const auto& r = c.geometry.xyzref;
+        c.moment_point = std::array<double, 3>{r[0], r[1], r[2]};
+      } else {
+        m.fail("cg, geometry (the geometry's reference point) or a point [x, y, z]", m.found());
+      }
+    } else {
+      const auto v = m.vec3();
+      c.moment_point = std::array<double, 3>{v[0], v[1], v[2]};
+    }
+  }
   if (top.has("corrections")) read_corrections(top["corrections"], base, c);
   if (c.error_estimate) {
     // The coarser panelings of the estimate have other panels: corrections given panel by

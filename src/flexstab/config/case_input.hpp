@@ -72,6 +72,11 @@ struct CaseInput {
   core::UnitSystem units;
   std::optional<StructureInput> structure;
   std::optional<MassInput> mass;
+  /// `moment_reference:` the point (geometry units) the reported moments and derivatives
+  /// are about, when it is not the c.g.: `geometry` (the geometry's reference point, AVL's
+  /// Xref Yref Zref) or [x, y, z]. Absent: about the c.g. (with a mass model; else the
+  /// geometry's point). Trim, static margins and dynamics stay about the c.g. either way.
+  std::optional<std::array<double, 3>> moment_point;
   /// Empirical corrections (`corrections:`), applied at every Mach number.
   aero::AeroCorrections corrections;
   analysis::CoefficientIncrements increments;

@@ -91,6 +91,8 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
       }
       if (!r.columns.empty()) {
         auto sd = g.group("sdss");
+        sd.write("moment_reference", std::vector<double>(r.moment_reference.begin(), r.moment_reference.end()));
+        sd.write("cg_reference", std::vector<double>(r.cg_reference.begin(), r.cg_reference.end()));
         for (const auto& col : r.columns) {
           auto cg = sd.group(col.name);
           const auto& cf = col.stability.condition;
@@ -106,9 +108,15 @@ void write_case_results(H5Group& f, const std::string& title, const std::string&
           if (col.statics.static_margin) cg.attribute("static_margin", *col.statics.static_margin);
           if (col.statics.maneuver_margin) cg.attribute("maneuver_margin", *col.statics.maneuver_margin);
           if (col.statics.elevator_per_g) cg.attribute("elevator_per_g_deg", *col.statics.elevator_per_g * deg);
-          cg.write("derivatives", col.stability.derivatives.value);
-          if (col.stability.rate_derivatives) cg.write("rate_derivatives", col.stability.rate_derivatives->value);
-          if (col.stability.speed_derivatives) cg.write("speed_derivatives", col.stability.speed_derivatives->value);
+          // Derivatives and zero-angle terms about the moment reference (the condition's
+          // moment_reference attribute), the coefficients above about the c.g.
+          const auto& rep = col.reported();
+          const auto& z = rep.at_zero;
+          cg.attribute("CL0", z.CL); cg.attribute("CD0", z.CD); cg.attribute("CY0", z.CY);
+          cg.attribute("Cl0", z.Cl); cg.attribute("Cm0", z.Cm); cg.attribute("Cn0", z.Cn);
+          cg.write("derivatives", rep.derivatives.value);
+          if (rep.rate_derivatives) cg.write("rate_derivatives", rep.rate_derivatives->value);
+          if (rep.speed_derivatives) cg.write("speed_derivatives", rep.speed_derivatives->value);
           cg.write("dcp", std::vector<double>(col.dcp.data(), col.dcp.data() + col.dcp.size()));
           if (col.dynamics) {
             std::vector<double> re, im;

@@ -26,6 +26,9 @@ struct ConditionResult {
   /// data or a structure was given; the structural deflections (model DOFs) of the
   /// elastic columns at their trimmed states.
   std::vector<analysis::ColumnResult> columns;
+  /// Geometry units: the columns' derivatives are about moment_reference, their trim and
+  /// dynamics about cg_reference (analysis::ConditionHeader).
+  std::array<double, 3> moment_reference{0, 0, 0}, cg_reference{0, 0, 0};
   Eigen::VectorXd deflection_free_free, deflection_fixed_free;
   std::optional<analysis::ResidualElasticResult> residual_elastic;  ///< `structure.dynamics`
 };

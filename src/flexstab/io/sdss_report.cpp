@@ -83,8 +83,14 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
   if (h.dynamic_pressure > 0) s += fmt::format("   q {:.6g} Pa", h.dynamic_pressure);
   s += "\n";
   if (h.mass) s += fmt::format("  mass {:.6g} kg   weight {:.6g} N\n", *h.mass, *h.mass * 9.80665);
-  s += fmt::format("  moments about ({:.5g}, {:.5g}, {:.5g}) (geometry units; the c.g. when a mass model is given)\n",
-                   h.moment_reference[0], h.moment_reference[1], h.moment_reference[2]);
+  if (h.moment_reference == h.cg_reference)
+    s += fmt::format("  moments about ({:.5g}, {:.5g}, {:.5g}) (geometry units; the c.g. when a mass model is given)\n",
+                     h.moment_reference[0], h.moment_reference[1], h.moment_reference[2]);
+  else
+    s += fmt::format("  derivatives: moments and rates about ({:.5g}, {:.5g}, {:.5g}) (the case's moment_reference); "
+                     "trim, margins, dynamics about the c.g. ({:.5g}, {:.5g}, {:.5g}) (geometry units)\n",
+                     h.moment_reference[0], h.moment_reference[1], h.moment_reference[2], h.cg_reference[0],
+                     h.cg_reference[1], h.cg_reference[2]);
   if (el) {
     s += fmt::format("  divergence dynamic pressure: free-free {}, fixed-free {} (clamp at node {})\n",
                      q_text(el->divergence_free_free), q_text(el->divergence_fixed_free), el->clamp_node);
@@ -118,7 +124,7 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
   row("q c/2V (pull-up)", [](const analysis::ColumnResult& c) { return cell(c.stability.condition.qhat, "qhat"); });
   row("CL", [](const analysis::ColumnResult& c) { return cell(c.stability.coefficients.CL, "CL"); });
   row("CD", [](const analysis::ColumnResult& c) { return cell(c.stability.coefficients.CD, "CD"); });
-  row("Cm", [](const analysis::ColumnResult& c) { return cell(c.stability.coefficients.Cm, "Cm"); });
+  row("Cm (about the c.g.)", [](const analysis::ColumnResult& c) { return cell(c.stability.coefficients.Cm, "Cm"); });
   row("CL residual", [](const analysis::ColumnResult& c) {
     return c.trim ? cell(c.trim->lift_residual, "lift residual") : cell(std::nullopt, "");
   });
@@ -140,15 +146,24 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
   row("elevator per V, deg s/m", [](const analysis::ColumnResult& c) {
     return cell(c.statics.elevator_per_speed, "d/V", kDegPerRad);
   });
-  // Table 6: derivatives, per radian, side by side.
+  // Table 6: derivatives, per radian, side by side; first the zero-angle terms of each
+  // column's (linear) airplane: alpha = beta = rates = controls = 0 at the same q (the
+  // elastic ones deformed by the zero-angle loads).
   s += "\n  STABILITY AND CONTROL DERIVATIVES (stability axes, per rad; rates p b/2V, q c/2V, r b/2V)\n" + head + "\n";
   if (!cols.empty()) {
-    const auto& d0 = cols.front().stability.derivatives;
+    const char* zero_names[6] = {"CL0", "CD0", "CY0", "Cl0", "Cm0", "Cn0"};
+    for (int o = 0; o < 6; ++o)
+      row(zero_names[o], [&](const analysis::ColumnResult& c) {
+        const auto& z = c.reported().at_zero;
+        const double v[6] = {z.CL, z.CD, z.CY, z.Cl, z.Cm, z.Cn};
+        return cell(v[o], zero_names[o]);
+      });
+    const auto& d0 = cols.front().reported().derivatives;
     for (std::size_t in = 0; in < d0.inputs.size(); ++in)
       for (int o = 0; o < 6; ++o) {
         const std::string label = fmt::format("{}_{}", analysis::DerivativeTable::outputs[o], d0.inputs[in]);
         row(label.size() > 24 ? label.substr(0, 24) : label, [&](const analysis::ColumnResult& c) {
-          return cell(c.stability.derivatives.value(o, static_cast<Eigen::Index>(in)), label);
+          return cell(c.reported().derivatives.value(o, static_cast<Eigen::Index>(in)), label);
         });
       }
   }
@@ -156,7 +171,7 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
   // aerodynamics, aero/rate_influence.hpp); "-" where a column has none.
   const analysis::DerivativeTable* r0 = nullptr;
   for (const auto& c : cols)
-    if (c.stability.rate_derivatives && !r0) r0 = &*c.stability.rate_derivatives;
+    if (c.reported().rate_derivatives && !r0) r0 = &*c.reported().rate_derivatives;
   if (r0) {
     s += "\n  RATE DERIVATIVES, seed Table 4 (stability axes; per alpha-dot c/2V, beta-dot b/2V, p-dot b^2/4V^2,\n"
          "  q-dot c^2/4V^2, r-dot b^2/4V^2, control rate c/2V; low-frequency aerodynamics, pressure forces)\n" +
@@ -165,8 +180,8 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
       for (int o = 0; o < 6; ++o) {
         const std::string label = fmt::format("{}_{}", analysis::DerivativeTable::outputs[o], r0->inputs[in]);
         row(label.size() > 24 ? label.substr(0, 24) : label, [&](const analysis::ColumnResult& c) {
-          if (!c.stability.rate_derivatives) return cell(std::nullopt, "");
-          return cell(c.stability.rate_derivatives->value(o, static_cast<Eigen::Index>(in)), label);
+          if (!c.reported().rate_derivatives) return cell(std::nullopt, "");
+          return cell(c.reported().rate_derivatives->value(o, static_cast<Eigen::Index>(in)), label);
         });
       }
     // Speed derivatives, per u/U0 (M dC/dM, + 2 q dC/dq in the elastic columns); "-" where not computed.
@@ -174,8 +189,8 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
     for (int o = 0; o < 6; ++o) {
       const std::string label = fmt::format("{}_u", analysis::DerivativeTable::outputs[o]);
       row(label, [&](const analysis::ColumnResult& c) {
-        if (!c.stability.speed_derivatives) return cell(std::nullopt, "");
-        return cell(c.stability.speed_derivatives->value(o, 0), label);
+        if (!c.reported().speed_derivatives) return cell(std::nullopt, "");
+        return cell(c.reported().speed_derivatives->value(o, 0), label);
       });
     }
   }
@@ -224,6 +239,7 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
   j["speed_m_s"] = h.speed ? nlohmann::json(*h.speed) : nlohmann::json(nullptr);
   j["dynamic_pressure_Pa"] = h.dynamic_pressure;
   j["moment_reference"] = h.moment_reference;
+  j["cg_reference"] = h.cg_reference;
   j["controls"] = h.controls;
   j["units"] =
       "SI; angles rad; derivatives per rad, stability axes; rates p b/2V, q c/2V, r b/2V; rate derivatives per "
@@ -262,16 +278,21 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
     const auto& co = c.stability.coefficients;
     k["coefficients"] = {{"CL", finite(co.CL, "CL")}, {"CD", finite(co.CD, "CD")}, {"CY", finite(co.CY, "CY")},
                          {"Cl", finite(co.Cl, "Cl")}, {"Cm", finite(co.Cm, "Cm")}, {"Cn", finite(co.Cn, "Cn")}};
+    // The derivatives and zero-angle terms about the moment reference (header), the trimmed
+    // coefficients above about the c.g.
+    const auto& z = c.reported().at_zero;
+    k["at_zero"] = {{"CL", finite(z.CL, "CL0")}, {"CD", finite(z.CD, "CD0")}, {"CY", finite(z.CY, "CY0")},
+                    {"Cl", finite(z.Cl, "Cl0")}, {"Cm", finite(z.Cm, "Cm0")}, {"Cn", finite(z.Cn, "Cn0")}};
     nlohmann::json d;
-    const auto& t = c.stability.derivatives;
+    const auto& t = c.reported().derivatives;
     for (int o = 0; o < 6; ++o)
       for (std::size_t in = 0; in < t.inputs.size(); ++in)
         d[std::string(analysis::DerivativeTable::outputs[o]) + "_" + t.inputs[in]] =
             finite(t.value(o, static_cast<Eigen::Index>(in)), "derivative");
     k["derivatives"] = d;
-    if (c.stability.rate_derivatives) {
+    if (c.reported().rate_derivatives) {
       nlohmann::json rd;
-      const auto& rt = *c.stability.rate_derivatives;
+      const auto& rt = *c.reported().rate_derivatives;
       for (int o = 0; o < 6; ++o)
         for (std::size_t in = 0; in < rt.inputs.size(); ++in)
           rd[std::string(analysis::DerivativeTable::outputs[o]) + "_" + rt.inputs[in]] =
@@ -280,11 +301,11 @@ nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<a
     } else {
       k["rate_derivatives"] = nullptr;
     }
-    if (c.stability.speed_derivatives) {
+    if (c.reported().speed_derivatives) {
       nlohmann::json sd;
       for (int o = 0; o < 6; ++o)
         sd[std::string(analysis::DerivativeTable::outputs[o]) + "_u"] =
-            finite(c.stability.speed_derivatives->value(o, 0), "speed derivative");
+            finite(c.reported().speed_derivatives->value(o, 0), "speed derivative");
       k["speed_derivatives"] = sd;
     } else {
       k["speed_derivatives"] = nullptr;

@@ -144,7 +144,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   const auto& aero = *s.rigid;
   const std::string where = c_.file + ":" + std::to_string(ci.line) + " conditions." + ci.name;
   std::vector<std::string> settings;
-  for (const auto& [n, v] : ci.controls_deg) settings.push_back(n + "=" + std::to_string(v));
+  for (const auto& [n, v] : ci.controls_deg) settings.push_back(n + "=" + fmt::format("{:.17g}", v));
   analysis::FlightCondition fc{ci.alpha_deg * kRadPerDeg, ci.beta_deg * kRadPerDeg, ci.phat, ci.qhat, ci.rhat, {}};
   fc.delta = config::parse_control_settings(settings, aero.panels().control_names, where);
   out.given = fc;
@@ -156,7 +156,13 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   if (ci.cg_x) moment_ref.x() = *ci.cg_x / c_.units.length;
   auto& h = out.header;
   h.name = ci.name, h.title = c_.title, h.geometry_file = c_.geometry.file, h.mach = ci.mach;
-  h.moment_reference = {moment_ref.x(), moment_ref.y(), moment_ref.z()};
+  h.moment_reference = h.cg_reference = {moment_ref.x(), moment_ref.y(), moment_ref.z()};
+  // The case's moment reference point (when given): the reports' derivatives are about it.
+  std::optional<Eigen::Vector3d> report_point;
+  if (c_.moment_point) {
+    report_point = Eigen::Vector3d((*c_.moment_point)[0], (*c_.moment_point)[1], (*c_.moment_point)[2]);
+    h.moment_reference = *c_.moment_point;
+  }
   h.controls = aero.panels().control_names;
   std::optional<analysis::AirData> air;
   if (ci.dynamic_pressure) air = analysis::AirData{*ci.dynamic_pressure, ci.density, ci.tas};
@@ -200,8 +206,8 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
   if (moved) rigid_moved.emplace(aero.moved(moment_ref));
   const analysis::CoefficientModel& rigid_model = moved ? *rigid_moved : static_cast<const analysis::CoefficientModel&>(aero);
   const analysis::NonlinearTable* table = c_.nonlinear.empty() ? nullptr : &c_.nonlinear;
-  out.columns.push_back(analysis::analyse_column("rigid", {&rigid_model, nullptr, 0.0, table, &rigid_model, {}, {}}, fc, air,
-                                                 mass, trim));
+  out.columns.push_back(analysis::analyse_column(
+      "rigid", {&rigid_model, nullptr, 0.0, table, &rigid_model, {}, {}, report_point}, fc, air, mass, trim));
   if (!flex_) return out;
   analysis::ElasticSummary es;
   es.dynamic_pressure = air->dynamic_pressure;
@@ -227,7 +233,7 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
     const analysis::CoefficientModel m = elastic_at(fc).moved(moment_ref);
     std::optional<analysis::CoefficientModel> m_dq;
     if (!vortex) m_dq.emplace(analysis::StaticElastic(*s.ops, *G, q + dq, qD).moved(moment_ref));
-    analysis::ColumnInputs in{&m, m_dq ? &*m_dq : nullptr, dq, table, &rigid_model, {}, {}};
+    analysis::ColumnInputs in{&m, m_dq ? &*m_dq : nullptr, dq, table, &rigid_model, {}, {}, report_point};
     if (vortex) {
       in.linearized = [=](const analysis::FlightCondition& st) { return elastic_at(st).moved(moment_ref); };
       in.linearized_at_dq = [=](const analysis::FlightCondition& st) {
