@@ -22,6 +22,7 @@
 #include "flexstab/pipeline/case_pipeline.hpp"
 #include "flexstab/structure/flexibility.hpp"
 #include "flexstab/structure/mass_properties.hpp"
+#include "tests/support/nastran_decks.hpp"
 #include "tests/support/wings.hpp"
 
 using namespace flexstab;
@@ -323,4 +324,51 @@ conditions:
   const double dcm = got.derivatives.get("Cm", "alpha") - col.stability.derivatives.get("Cm", "alpha");
   const double expect = -(0.3 - 0.25) / 1.0 * col.stability.derivatives.get("CL", "alpha");
   EXPECT_NEAR(dcm, expect, 0.02 * std::abs(expect));
+}
+
+// A half NASTRAN model (nastran: {half: true}, one plate spline through the right wing's
+// RBAR-tied chord grids) and the full airplane written out (both splines) give the same
+// static-elastic airplane: every free-free and fixed-free derivative to 1e-9 of the
+// largest (tests/support/nastran_decks.hpp's stick airplane).
+TEST(CasePipeline, AHalfNastranModelFliesAsTheFullOne) {
+  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-half";
+  fs::create_directories(dir);
+  std::ofstream(dir / "half.bdf") << support::stick_airplane_deck(true);
+  std::ofstream(dir / "full.bdf") << support::stick_airplane_deck(false);
+  const std::string right = "[111, 112, 113, 114, 115, 211, 212, 213, 214, 215]";
+  const std::string left = "[121, 122, 123, 124, 125, 221, 222, 223, 224, 225]";
+  auto write = [&](const std::string& name, const std::string& structure) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << R"(title: half
+geometry:
+  sref: 19.2
+  cref: 1.2
+  bref: 16
+  ref: [3.4, 0, 0]
+  surfaces:
+    - {name: wing, nchord: 4, yduplicate: 0.0, sections: [{xle: [3.0, 0, 0], chord: 1.2, nspan: 8}, {xle: [3.5, 8, 0.2], chord: 1.2}]}
+structure:
+)" << structure << R"(conditions:
+  - {name: c, mach: 0.3, alpha: 2.0, altitude: 3000}
+)";
+    return config::read_case(p.string());
+  };
+  const auto half = write("half.yaml", "  nastran: {file: half.bdf, half: true}\n  clamp: {grid: 3}\n  splines:\n    - {surface: wing, grids: " +
+                                           right + "}\n");
+  const auto full = write("full.yaml", "  nastran: full.bdf\n  clamp: {grid: 3}\n  splines:\n    - {surface: wing, grids: " + right +
+                                           "}\n    - {surface: wing, image: true, grids: " + left + "}\n");
+  // Act
+  pipeline::CasePipeline a(half, nullptr), b(full, nullptr);
+  const auto ra = a.analyse(half.conditions.front()), rb = b.analyse(full.conditions.front());
+  // Assert
+  ASSERT_EQ(ra.columns.size(), 3u);
+  ASSERT_EQ(rb.columns.size(), 3u);
+  for (std::size_t k = 1; k < 3; ++k) {
+    const Eigen::MatrixXd& x = ra.columns[k].stability.derivatives.value;
+    const Eigen::MatrixXd& y = rb.columns[k].stability.derivatives.value;
+    EXPECT_LT((x - y).cwiseAbs().maxCoeff(), 1e-9 * y.cwiseAbs().maxCoeff()) << ra.columns[k].name;
+  }
+  // The elastic airplane differs from the rigid one (the check has something to compare).
+  EXPECT_GT(std::abs(rb.columns[1].stability.derivatives.get("CL", "alpha") /
+                         rb.columns[0].stability.derivatives.get("CL", "alpha") - 1.0), 1e-3);
 }

@@ -18,9 +18,11 @@
 #include "flexstab/core/units.hpp"
 #include "flexstab/structure/beam_assembly.hpp"
 #include "flexstab/structure/flexibility.hpp"
+#include "flexstab/structure/half_model.hpp"
 #include "flexstab/structure/mass_properties.hpp"
 #include "flexstab/structure/nastran_bulk.hpp"
 #include "flexstab/structure/normal_modes.hpp"
+#include "tests/support/nastran_decks.hpp"
 
 using namespace flexstab;
 using namespace flexstab::structure;
@@ -405,4 +407,48 @@ TEST(NastranBulk, ACardWhoseNameIsMissingIsRefusedAtItsOwnLine) {
   // A real continuation is still read: the CONM2 inertia line with an empty first field.
   const std::string tip = "CONM2,100,5,,2.0\n,1.5,,1.0,,,0.5\n";
   EXPECT_NO_THROW(parse_nastran_bulk(cantilever_deck("0.,0.,1.", 4, tip), "conm2"));
+}
+
+// A half model (the right side, its fuselage with half the section and the plane's mass
+// halved, as half models have them) mirrored in y = 0 is the full airplane written out
+// (tests/support/nastran_decks.hpp): the same free-free frequencies, symmetric and
+// antisymmetric modes alike (1e-9), and the same fixed-free flexibility between the wing
+// tips, the fuselage and their images (1e-9 of its largest entry).
+TEST(NastranBulk, AHalfModelMirroredIsTheFullModel) {
+  // Arrange
+  const BulkModel half = parse_nastran_bulk(support::stick_airplane_deck(true), "half");
+  const BulkModel full = parse_nastran_bulk(support::stick_airplane_deck(false), "full");
+  // Act
+  const MirroredModel m = mirror_half_model(half.beam, 1e-6);
+  const AssembledModel a = assemble(m.full), b = assemble(full.beam);
+  // Assert
+  const Eigen::VectorXd wa = free_free_modes(a, -1).elastic_omega(), wb = free_free_modes(b, -1).elastic_omega();
+  ASSERT_EQ(wa.size(), wb.size());
+  EXPECT_LT((wa - wb).cwiseAbs().maxCoeff(), 1e-9 * wb.maxCoeff());
+  EXPECT_NEAR(mass_properties(a).mass, mass_properties(b).mass, 1e-12 * mass_properties(b).mass);
+  // Flexibility, clamped at fuselage grid 1, between grids: (half grid, its side) pairs.
+  const std::pair<int, bool> grids[] = {{15, false}, {15, true}, {13, false}, {13, true}, {5, false}};
+  auto node_half = [&](int grid, bool image) {
+    const int n = half.node_of(grid);
+    return image ? m.image_of[static_cast<std::size_t>(n)] : n;
+  };
+  auto node_full = [&](int grid, bool image) { return full.node_of(image && grid > 10 ? grid + 10 : grid); };
+  const Eigen::MatrixXd Ga = fixed_free_flexibility(a, node_half(1, false)), Gb = fixed_free_flexibility(b, full.node_of(1));
+  double worst = 0.0, scale = 0.0;
+  for (const auto& [gi, si] : grids)
+    for (const auto& [gj, sj] : grids)
+      for (int c = 0; c < 6; ++c)
+        for (int d = 0; d < 6; ++d) {
+          const double x = Ga(a.model_dof(node_half(gi, si), c), a.model_dof(node_half(gj, sj), d));
+          const double y = Gb(b.model_dof(node_full(gi, si), c), b.model_dof(node_full(gj, sj), d));
+          worst = std::max(worst, std::abs(x - y));
+          scale = std::max(scale, std::abs(y));
+        }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-9 * scale);
+}
+
+TEST(NastranBulk, AHalfModelWithANodeOnTheOtherSideIsRefused) {
+  BeamModel b = parse_nastran_bulk(support::stick_airplane_deck(false), "full").beam;
+  EXPECT_THROW(mirror_half_model(b, 1e-6), InputError);
 }

@@ -9,6 +9,7 @@
 
 #include "flexstab/config/yaml_node.hpp"
 #include "flexstab/structure/external_model.hpp"
+#include "flexstab/structure/half_model.hpp"
 #include "flexstab/structure/nastran_bulk.hpp"
 
 namespace flexstab::config {
@@ -207,12 +208,16 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
   const std::filesystem::path base = std::filesystem::path(top.file).parent_path();
   // A grid id -> (node carrying it, its own position in SI).
   std::function<std::pair<int, V3>(const Node&)> grid_of;
+  // A half model (nastran: {half: true}): the image of each node of the half, else empty.
+  std::vector<int> image_of;
   if (top.has("nastran")) {
     const Node nas = top["nastran"];
     std::string file;
+    bool half = false;
     if (nas.node.IsMap()) {
-      nas.only({"file", "units"});
+      nas.only({"file", "units", "half"});
       file = nas["file"].text();
+      half = nas.has("half") && nas["half"].flag();
     } else {
       file = nas.text();
     }
@@ -224,6 +229,18 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     out.model = bulk.beam;
     out.warnings = bulk.warnings;
     out.source = "NASTRAN bulk data " + path + " (" + du.name + ")";
+    if (half) {
+      // The deck is one side, y >= 0, of an airplane symmetric about y = 0 (1 mm tolerance
+      // on the plane): the full structure is built from it (structure/half_model.hpp).
+      try {
+        structure::MirroredModel m = structure::mirror_half_model(bulk.beam, 1e-3);
+        out.model = std::move(m.full);
+        image_of = std::move(m.image_of);
+      } catch (const InputError& e) {
+        nas["half"].fail("a deck of one side (y >= 0) of the plane of symmetry y = 0", e.what());
+      }
+      out.source += ", half model mirrored in y = 0";
+    }
     grid_of = [bulk](const Node& n) {
       const int id = n.integer();
       const auto it = bulk.grids.find(id);
@@ -303,6 +320,8 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     for (std::size_t i = 0; i < sp.node.size(); ++i) {
       const Node s = sp.at(i);
       s.only({"surface", "image", "grids", "smoothing"});
+      if (!image_of.empty() && s.has("image"))
+        s["image"].fail("no image: with a half model (each spline's image is built on the mirrored grids)", s["image"].found());
       structure::PlateSplineLoading p;
       p.surface = s["surface"].text();
       p.side = s.has("image") && s["image"].flag() ? -1 : +1;
@@ -317,12 +336,20 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
         p.points.push_back(at);
       }
       out.loading.plates.push_back(p);
+      if (!image_of.empty()) {
+        // The image spline: the same grids mirrored, carrying the surface's image.
+        structure::PlateSplineLoading q = p;
+        q.side = -1;
+        for (auto& nd : q.nodes) nd = image_of[static_cast<std::size_t>(nd)];
+        for (auto& x : q.points) x = reflect(x);
+        out.loading.plates.push_back(q);
+      }
     }
   }
   // A rigid attachment's grid: a grid tied to a node rides on that node (same kinematics).
   read_attachments(top, out, [&](const Node& n) {
     const int node = grid_of(n).first;
-    return std::pair<int, int>{node, node};
+    return std::pair<int, int>{node, image_of.empty() ? node : image_of[static_cast<std::size_t>(node)]};
   }, "grid");
   if (!top.has("splines") && !top.has("attach"))
     top.fail("splines: [{surface, grids}] or attach: [{surface, grid}] carrying the lifting surfaces", "neither");
