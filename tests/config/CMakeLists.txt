@@ -1,4 +1,4 @@
-foreach(t test_avl_reader test_case_reader test_input_fingerprint test_profile_drag)
+foreach(t test_avl_reader test_case_reader test_input_fingerprint test_nastran_geometry test_profile_drag)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     flexstab_add_test(${t} SOURCES ${t}.cpp)
   endif()

@@ -42,6 +42,9 @@ struct AvlSection {
   double ainc_deg = 0.0;  ///< incidence, degrees (surface ANGLE added)
   int nspan = 0;        ///< spanwise vortices up to the next section; 0 if absent
   double sspace = 0.0;  ///< spanwise spacing parameter up to the next section
+  /// Explicit spanwise division fractions up to the next section, 0 .. 1 (NASTRAN CAERO1
+  /// LSPAN); when given they replace nspan and sspace.
+  std::vector<double> span_nodes;
   CamberLine camber;    ///< flat unless NACA / AIRFOIL / AFILE given
   std::vector<AvlControl> controls;
   std::vector<AvlDesign> designs;
@@ -57,6 +60,9 @@ struct AvlSurface {
   std::string name;
   int nchord = 0;       ///< chordwise vortices
   double cspace = 0.0;  ///< chordwise spacing parameter (0 uniform, 1 cosine, 2 sine, -2 -sine, blends)
+  /// Explicit chordwise division fractions, 0 .. 1 (NASTRAN CAERO1 LCHORD); when given they
+  /// replace nchord and cspace.
+  std::vector<double> chord_nodes;
   int nspan = 0;        ///< spanwise vortices over the whole surface; 0 if given per section
   double sspace = 0.0;  ///< spanwise spacing parameter for the whole surface
   /// COMPONENT (or INDEX) value; 0 if none given (a component of its own). Surfaces with one

@@ -10,6 +10,7 @@
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/config/inertia_check.hpp"
 #include "flexstab/config/input_fingerprint.hpp"
+#include "flexstab/config/nastran_geometry.hpp"
 #include "flexstab/core/input_files.hpp"
 #include "flexstab/config/yaml_node.hpp"
 #include "flexstab/core/atmosphere.hpp"
@@ -430,10 +431,25 @@ CaseInput read_case(const std::string& path) {
     std::error_code ec;
     if (!fs::is_regular_file(avl, ec)) geo.fail("an existing .avl file (relative to the case file)", "'" + avl.string() + "'");
     c.geometry = read_avl(avl.string(), opt);
+  } else if (geo.node.IsMap() && geo.has("nastran")) {
+    // A SOL 144 deck's aerodynamic cards (config/nastran_geometry.hpp), in the deck's units.
+    geo.only({"nastran", "units"});
+    core::UnitSystem du = c.units;
+    if (geo.has("units")) {
+      try {
+        du = core::unit_system(geo["units"].text());
+      } catch (const std::invalid_argument&) {
+        geo["units"].fail(std::string("one of ") + core::unit_system_names() + " (the deck's units)", geo["units"].found());
+      }
+    }
+    const fs::path deck = base / geo["nastran"].text();
+    std::error_code ec;
+    if (!fs::is_regular_file(deck, ec)) geo["nastran"].fail("an existing bulk-data file (relative to the case file)", "'" + deck.string() + "'");
+    c.geometry = nastran_geometry(structure::read_nastran_aero(deck.string()), deck.string(), du.length / c.units.length);
   } else if (geo.node.IsMap()) {
     c.geometry = inline_geometry(geo);
   } else {
-    geo.fail("an .avl file name or a mapping with surfaces", geo.found());
+    geo.fail("an .avl file name, {nastran: FILE} or a mapping with surfaces", geo.found());
   }
   if (c.title.empty()) c.title = c.geometry.title;
   if (top.has("paneling")) {
@@ -479,13 +495,17 @@ CaseInput read_case(const std::string& path) {
         bool found = false;
         for (const auto& s : c.geometry.surfaces) found = found || s.name == want;
         if (!found) one.fail("a surface of the geometry (" + names + ")", "'" + want + "'");
-        named.insert(want);
       }
     };
     const Node st = top["structure"];
     for (const char* list : {"axes", "splines", "attach"})
       if (st.has(list) && st[list].node.IsSequence())
         for (std::size_t i = 0; i < st[list].node.size(); ++i) known(st[list].at(i));
+    // What the structure carries (the case's axes, splines and attachments, and a deck's
+    // SPLINE1 cards).
+    for (const auto& l : c.structure->loading.axes) named.insert(l.surface);
+    for (const auto& l : c.structure->loading.plates) named.insert(l.surface);
+    for (const auto& l : c.structure->loading.rigid) named.insert(l.surface);
     std::string loose;
     for (const auto& s : c.geometry.surfaces)
       if (!named.count(s.name)) loose += (loose.empty() ? "'" : ", '") + s.name + "'";

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
 
 #include <filesystem>
 
+#include "flexstab/config/nastran_geometry.hpp"
 #include "flexstab/config/yaml_node.hpp"
 #include "flexstab/structure/external_model.hpp"
 #include "flexstab/structure/half_model.hpp"
@@ -210,6 +212,9 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
   std::function<std::pair<int, V3>(const Node&)> grid_of;
   // A half model (nastran: {half: true}): the image of each node of the half, else empty.
   std::vector<int> image_of;
+  // The deck's SPLINE1 cards as plate splines (when the case gives no splines), in SI.
+  std::shared_ptr<const structure::BulkModel> deck;
+  std::string deck_path;
   if (top.has("nastran")) {
     const Node nas = top["nastran"];
     std::string file;
@@ -217,15 +222,19 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     if (nas.node.IsMap()) {
       nas.only({"file", "units", "half"});
       file = nas["file"].text();
-      half = nas.has("half") && nas["half"].flag();
+      if (nas.has("half")) half = nas["half"].flag();
     } else {
       file = nas.text();
     }
     const core::UnitSystem du = deck_units(nas, u);
     out.deck_units = du.name;
     const std::string path = (base / file).string();
+    deck_path = path;
     // Converted once here: everything downstream is SI (WTMASS is applied by the reader).
     const structure::BulkModel bulk = structure::to_si(structure::read_nastran_bulk(path), du);
+    // AEROS SYMXZ = 1 declares the deck a half model (unless `half:` says otherwise).
+    if (!(nas.node.IsMap() && nas.has("half"))) half = bulk.aero.aeros && bulk.aero.aeros->symxz == 1;
+    deck = std::make_shared<const structure::BulkModel>(bulk);
     out.model = bulk.beam;
     out.warnings = bulk.warnings;
     out.source = "NASTRAN bulk data " + path + " (" + du.name + ")";
@@ -313,6 +322,16 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     c.only({"grid"});
     out.clamp_node = grid_of(c["grid"]).first;
   }
+  // With a half model each spline gets its image: the same grids mirrored, carrying the
+  // surface's YDUPLICATE image.
+  auto add_image = [&](const structure::PlateSplineLoading& p) {
+    if (image_of.empty()) return;
+    structure::PlateSplineLoading q = p;
+    q.side = -1;
+    for (auto& nd : q.nodes) nd = image_of[static_cast<std::size_t>(nd)];
+    for (auto& x : q.points) x = reflect(x);
+    out.loading.plates.push_back(q);
+  };
   if (top.has("splines")) {
     const Node sp = top["splines"];
     if (!sp.node.IsSequence() || sp.node.size() == 0)
@@ -336,14 +355,35 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
         p.points.push_back(at);
       }
       out.loading.plates.push_back(p);
-      if (!image_of.empty()) {
-        // The image spline: the same grids mirrored, carrying the surface's image.
-        structure::PlateSplineLoading q = p;
-        q.side = -1;
-        for (auto& nd : q.nodes) nd = image_of[static_cast<std::size_t>(nd)];
-        for (auto& x : q.points) x = reflect(x);
-        out.loading.plates.push_back(q);
+      add_image(p);
+    }
+  } else if (deck && !deck->aero.spline1.empty()) {
+    // The deck's SPLINE1 cards: each an infinite plate spline through its SET1 grids over
+    // the boxes of one CAERO1 (config/nastran_geometry names its surface).
+    const auto& aero = deck->aero;
+    for (const auto& s1 : aero.spline1) {
+      const auto& c = aero.caero1.at(s1.caero);
+      const int boxes = static_cast<int>((aero.span_divisions(c, deck_path).size() - 1) *
+                                         (aero.chord_divisions(c, deck_path).size() - 1));
+      if (s1.box1 != c.eid || s1.box2 != c.eid + boxes - 1)
+        throw InputError(deck_path, s1.line, "SPLINE1 " + std::to_string(s1.eid) + " BOX1 BOX2",
+                         "every box of CAERO1 " + std::to_string(c.eid) + " (" + std::to_string(c.eid) + " .. " +
+                             std::to_string(c.eid + boxes - 1) + "; a spline over part of a panel is not read)",
+                         std::to_string(s1.box1) + " .. " + std::to_string(s1.box2));
+      structure::PlateSplineLoading p;
+      p.surface = caero1_surface_name(c.eid);
+      p.line = s1.line;
+      for (const int id : aero.set1.at(s1.setg)) {
+        const auto it = deck->grids.find(id);
+        const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
+        if (node < 0)
+          throw InputError(deck_path, aero.set1_line.at(s1.setg), "SET1 " + std::to_string(s1.setg) + " G",
+                           "grids of the deck on a CBAR/CBEAM or tied to one", std::to_string(id));
+        p.nodes.push_back(node);
+        p.points.push_back(it->second.position);
       }
+      out.loading.plates.push_back(p);
+      add_image(p);
     }
   }
   // A rigid attachment's grid: a grid tied to a node rides on that node (same kinematics).
@@ -351,8 +391,9 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     const int node = grid_of(n).first;
     return std::pair<int, int>{node, image_of.empty() ? node : image_of[static_cast<std::size_t>(node)]};
   }, "grid");
-  if (!top.has("splines") && !top.has("attach"))
-    top.fail("splines: [{surface, grids}] or attach: [{surface, grid}] carrying the lifting surfaces", "neither");
+  if (!top.has("splines") && !top.has("attach") && out.loading.plates.empty())
+    top.fail("splines: [{surface, grids}], attach: [{surface, grid}] or the deck's SPLINE1 cards carrying the lifting "
+             "surfaces", "none of them");
   return out;
 }
 

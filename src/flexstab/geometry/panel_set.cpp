@@ -27,6 +27,17 @@ Vec vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 /// Spanwise node fractions for each section interval of a surface. With a surface-wide
 /// Nspan the nodes are spread over the whole arc length with the surface spacing and each
 /// interior section grabs its nearest node (as AVL does); per-section Nspan wins.
+/// Explicit division fractions with each interval split into max(1, round(refine)) equal
+/// parts (the refinement of a NASTRAN LSPAN/LCHORD list).
+std::vector<double> refined_nodes(const std::vector<double>& d, double refine) {
+  const int k = std::max(1, static_cast<int>(std::lround(refine)));
+  std::vector<double> out{d.front()};
+  for (std::size_t i = 1; i < d.size(); ++i)
+    for (int j = 1; j <= k; ++j) out.push_back(d[i - 1] + (d[i] - d[i - 1]) * j / k);
+  out.back() = 1.0;
+  return out;
+}
+
 std::vector<std::vector<double>> span_nodes(const config::AvlSurface& s, double refine,
                                             const std::string& file) {
   const std::size_t nint = s.sections.size() - 1;
@@ -38,6 +49,10 @@ std::vector<std::vector<double>> span_nodes(const config::AvlSurface& s, double 
     total += len[k];
   }
   std::vector<std::vector<double>> out(nint);
+  if (std::all_of(s.sections.begin(), s.sections.end() - 1, [](const auto& sec) { return !sec.span_nodes.empty(); })) {
+    for (std::size_t k = 0; k < nint; ++k) out[k] = refined_nodes(s.sections[k].span_nodes, refine);
+    return out;
+  }
   const bool per_section = std::all_of(s.sections.begin(), s.sections.end() - 1,
                                        [](const auto& sec) { return sec.nspan > 0; });
   if (s.nspan <= 0 && !per_section)
@@ -131,8 +146,10 @@ struct SectionControl {
 
 void build_surface(const config::AvlGeometry& g, const config::AvlSurface& s, int avl_index, bool duplicate,
                    const std::vector<std::vector<double>>& nodes, const PanelingOptions& opt, PanelSet& ps) {
-  const int nchord = std::max(1, static_cast<int>(std::lround(s.nchord * opt.refine)));
-  const std::vector<double> cnodes = spacing_nodes(nchord, s.cspace);
+  const std::vector<double> cnodes =
+      s.chord_nodes.empty() ? spacing_nodes(std::max(1, static_cast<int>(std::lround(s.nchord * opt.refine))), s.cspace)
+                            : refined_nodes(s.chord_nodes, opt.refine);
+  const int nchord = static_cast<int>(cnodes.size()) - 1;
   const double ydup = s.ydup;
   auto place = [&](Vec p) {
     if (duplicate) p.y() = 2.0 * ydup - p.y();

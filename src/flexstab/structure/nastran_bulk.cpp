@@ -252,6 +252,7 @@ struct Deck {
   double wtmass = 1.0;
   bool pbeam_shear = false, pbar_shear = false, pbeam_warping = false;
   std::set<int> element_ids;
+  BulkAero aero;
 };
 
 void note_unsupported(Deck& d, const std::string& what) {
@@ -276,8 +277,9 @@ int element_id(Deck& d, const Card& c) {
 // the card before it, so a card name left out (",101,,0.,0.,0.") would otherwise vanish into
 // the previous card and be missed only where it is used, far below (issue 11).
 int data_fields(const std::string& card) {
-  static const std::map<std::string, int> n = {{"GRID", 8},  {"CORD2R", 11}, {"MAT1", 12}, {"PBAR", 19},
-                                               {"CBAR", 16}, {"CBEAM", 18},  {"CONM2", 14}, {"RBAR", 9}};
+  static const std::map<std::string, int> n = {{"GRID", 8},   {"CORD2R", 11}, {"MAT1", 12},   {"PBAR", 19},
+                                               {"CBAR", 16},   {"CBEAM", 18},  {"CONM2", 14},  {"RBAR", 9},
+                                               {"CAERO1", 16}, {"PAERO1", 7},  {"AEROS", 7},   {"SPLINE1", 10}};
   const auto it = n.find(card);
   return it == n.end() ? -1 : it->second;
 }
@@ -505,6 +507,94 @@ void read_card(Deck& d, const Card& c) {
   } else if (n == "SUPORT") {
     for (int k = 0; k + 1 < c.size(); k += 2)
       if (!c.blank(k)) d.suports.push_back({0, c.integer(k, "ID"), components(c, k + 1, "C"), c.line_of(k)});
+  } else if (n == "CAERO1") {
+    BulkCaero1 a;
+    a.eid = c.integer(0, "EID");
+    if (a.eid <= 0) c.fail(0, "EID", "> 0", std::to_string(a.eid));
+    if (d.aero.caero1.count(a.eid)) c.fail(0, "EID", "a unique CAERO1 id", std::to_string(a.eid) + " twice");
+    a.pid = c.integer(1, "PID");
+    a.cp = c.integer(2, "CP", 0);
+    if (a.cp != 0) c.fail(2, "CP", "0 or blank (points in basic coordinates)", std::to_string(a.cp));
+    a.nspan = c.integer(3, "NSPAN", 0), a.nchord = c.integer(4, "NCHORD", 0);
+    a.lspan = c.integer(5, "LSPAN", 0), a.lchord = c.integer(6, "LCHORD", 0);
+    if (a.nspan < 0) c.fail(3, "NSPAN", ">= 0", std::to_string(a.nspan));
+    if (a.nchord < 0) c.fail(4, "NCHORD", ">= 0", std::to_string(a.nchord));
+    // QRG CAERO1: NSPAN (NCHORD) 0 means "the AEFACT list LSPAN (LCHORD)".
+    if (a.nspan == 0 && a.lspan == 0) c.fail(3, "NSPAN, LSPAN", "NSPAN > 0 or an AEFACT id LSPAN", "neither");
+    if (a.nchord == 0 && a.lchord == 0) c.fail(4, "NCHORD, LCHORD", "NCHORD > 0 or an AEFACT id LCHORD", "neither");
+    a.igid = c.integer(7, "IGID", 0);
+    a.p1 = Vec3(c.real(8, "X1", 0.0), c.real(9, "Y1", 0.0), c.real(10, "Z1", 0.0));
+    a.x12 = c.real(11, "X12");
+    a.p4 = Vec3(c.real(12, "X4", 0.0), c.real(13, "Y4", 0.0), c.real(14, "Z4", 0.0));
+    a.x43 = c.real(15, "X43", 0.0);
+    if (!(a.x12 > 0.0)) c.fail(11, "X12", "> 0 (the chord at point 1)", num(a.x12));
+    if (!(a.x43 >= 0.0)) c.fail(15, "X43", ">= 0 (the chord at point 4; 0: a pointed tip)", num(a.x43));
+    if (std::hypot(a.p4.y() - a.p1.y(), a.p4.z() - a.p1.z()) <= 0.0)
+      c.fail(12, "X4 Y4 Z4", "a point 4 off point 1 in the y-z plane (the panel's span)", "no span");
+    a.line = c.line();
+    d.aero.caero1[a.eid] = a;
+  } else if (n == "PAERO1") {
+    const int pid = c.integer(0, "PID");
+    for (int k = 1; k < c.size(); ++k)
+      if (!c.blank(k)) c.fail(k, "B" + std::to_string(k), "blank (interference bodies are not read)", c.text(k));
+    d.aero.paero1[pid] = c.line();
+  } else if (n == "AEFACT") {
+    const int sid = c.integer(0, "SID");
+    if (d.aero.aefact.count(sid)) c.fail(0, "SID", "a unique AEFACT id", std::to_string(sid) + " twice");
+    std::vector<double> v;
+    for (int k = 1; k < c.size(); ++k)
+      if (!c.blank(k)) v.push_back(c.real(k, "D" + std::to_string(k)));
+    d.aero.aefact[sid] = v;
+    d.aero.aefact_line[sid] = c.line();
+  } else if (n == "AEROS") {
+    if (d.aero.aeros) c.fail_card("AEROS", "one AEROS entry (QRG)", "a second one");
+    BulkAeros a;
+    a.acsid = c.integer(0, "ACSID", 0), a.rcsid = c.integer(1, "RCSID", 0);
+    if (a.acsid != 0) c.fail(0, "ACSID", "0 or blank (the aerodynamic axes basic: x along the flow)", std::to_string(a.acsid));
+    if (a.rcsid != 0) c.fail(1, "RCSID", "0 or blank (the rigid-body reference at the basic origin)", std::to_string(a.rcsid));
+    a.refc = c.real(2, "REFC"), a.refb = c.real(3, "REFB"), a.refs = c.real(4, "REFS");
+    if (!(a.refc > 0)) c.fail(2, "REFC", "> 0", num(a.refc));
+    if (!(a.refb > 0)) c.fail(3, "REFB", "> 0", num(a.refb));
+    if (!(a.refs > 0)) c.fail(4, "REFS", "> 0", num(a.refs));
+    a.symxz = c.integer(5, "SYMXZ", 0), a.symxy = c.integer(6, "SYMXY", 0);
+    if (a.symxz != 0 && a.symxz != 1)
+      c.fail(5, "SYMXZ", "0 (the whole airplane) or 1 (a symmetric half model; flexstab builds both halves and "
+             "solves the symmetric and antisymmetric parts itself)", std::to_string(a.symxz));
+    if (a.symxy != 0) c.fail(6, "SYMXY", "0 or blank (ground effect is not modelled)", std::to_string(a.symxy));
+    a.line = c.line();
+    d.aero.aeros = a;
+  } else if (n == "SET1") {
+    const int sid = c.integer(0, "SID");
+    if (d.aero.set1.count(sid)) c.fail(0, "SID", "a unique SET1 id", std::to_string(sid) + " twice");
+    std::vector<int> g;
+    for (int k = 1; k < c.size(); ++k) {
+      if (c.blank(k)) continue;
+      if (c.text(k) == "THRU") {
+        if (g.empty() || k + 1 >= c.size()) c.fail(k, "THRU", "Gi THRU Gj", "a dangling THRU");
+        const int to = c.integer(k + 1, "G (after THRU)");
+        if (to < g.back()) c.fail(k + 1, "G (after THRU)", ">= " + std::to_string(g.back()), std::to_string(to));
+        for (int x = g.back() + 1; x <= to; ++x) g.push_back(x);
+        ++k;
+        continue;
+      }
+      g.push_back(c.integer(k, "G" + std::to_string(g.size() + 1)));
+    }
+    if (g.empty()) c.fail(1, "G1", "at least one grid", "none");
+    d.aero.set1[sid] = g;
+    d.aero.set1_line[sid] = c.line();
+  } else if (n == "SPLINE1") {
+    BulkSpline1 sp;
+    sp.eid = c.integer(0, "EID");
+    sp.caero = c.integer(1, "CAERO"), sp.box1 = c.integer(2, "BOX1"), sp.box2 = c.integer(3, "BOX2");
+    sp.setg = c.integer(4, "SETG");
+    sp.dz = c.real(5, "DZ", 0.0);
+    if (sp.dz != 0.0) c.fail(5, "DZ", "0 or blank (an attachment flexibility in deck units is not read: use smoothing)", num(sp.dz));
+    const std::string meth = c.text(6), usage = c.text(7);
+    if (!meth.empty() && meth != "IPS") c.fail(6, "METH", "IPS or blank (the infinite plate spline)", meth);
+    if (!usage.empty() && usage != "BOTH") c.fail(7, "USAGE", "BOTH or blank (one spline for forces and displacements)", usage);
+    if (sp.box2 < sp.box1) c.fail(3, "BOX2", ">= BOX1", std::to_string(sp.box2));
+    sp.line = c.line();
+    d.aero.spline1.push_back(sp);
   } else if (n == "PARAM") {
     const std::string p = c.text(0);
     if (p == "WTMASS") {
@@ -793,6 +883,77 @@ int BulkModel::node_of(int grid_id) const {
   return it->second.node;
 }
 
+namespace {
+bool is_aero_card(const std::string& n) {
+  return n == "CAERO1" || n == "PAERO1" || n == "AEFACT" || n == "AEROS" || n == "SET1" || n == "SPLINE1";
+}
+
+// Cross-references of the aerodynamic cards: each CAERO1's PAERO1 and AEFACT lists, box ids
+// unique across panels, each SPLINE1's CAERO1, boxes and SET1.
+void check_aero(const BulkAero& a, const std::string& src) {
+  std::map<int, int> box_owner;  // first box -> CAERO1
+  for (const auto& [eid, c] : a.caero1) {
+    if (!a.paero1.count(c.pid))
+      throw InputError(src, c.line, "CAERO1 " + std::to_string(eid) + " PID", "a PAERO1 with that id", "none");
+    const int n = static_cast<int>((a.span_divisions(c, src).size() - 1) * (a.chord_divisions(c, src).size() - 1));
+    for (const auto& [e2, c2] : a.caero1) {
+      if (e2 == eid) continue;
+      const int n2 = static_cast<int>((a.span_divisions(c2, src).size() - 1) * (a.chord_divisions(c2, src).size() - 1));
+      if (eid < e2 + n2 && e2 < eid + n)
+        throw InputError(src, c.line, "CAERO1 " + std::to_string(eid) + " EID",
+                         "box ids EID .. EID + " + std::to_string(n - 1) + " used by no other CAERO1",
+                         "they overlap CAERO1 " + std::to_string(e2) + "'s");
+    }
+  }
+  for (const auto& sp : a.spline1) {
+    const std::string who = "SPLINE1 " + std::to_string(sp.eid);
+    const auto it = a.caero1.find(sp.caero);
+    if (it == a.caero1.end()) throw InputError(src, sp.line, who + " CAERO", "a CAERO1 id", std::to_string(sp.caero));
+    const BulkCaero1& c = it->second;
+    const int n = static_cast<int>((a.span_divisions(c, src).size() - 1) * (a.chord_divisions(c, src).size() - 1));
+    if (sp.box1 < c.eid || sp.box2 > c.eid + n - 1)
+      throw InputError(src, sp.line, who + " BOX1 BOX2",
+                       "boxes of CAERO1 " + std::to_string(c.eid) + " (" + std::to_string(c.eid) + " .. " +
+                           std::to_string(c.eid + n - 1) + ")",
+                       std::to_string(sp.box1) + " .. " + std::to_string(sp.box2));
+    if (!a.set1.count(sp.setg)) throw InputError(src, sp.line, who + " SETG", "a SET1 id", std::to_string(sp.setg));
+  }
+}
+}  // namespace
+
+std::vector<double> BulkAero::span_divisions(const BulkCaero1& c, const std::string& src) const {
+  auto list = [&](int n, int id, const char* field) {
+    std::vector<double> d;
+    if (n > 0) {
+      for (int k = 0; k <= n; ++k) d.push_back(double(k) / n);
+      return d;
+    }
+    const auto it = aefact.find(id);
+    const std::string who = "CAERO1 " + std::to_string(c.eid) + " " + field;
+    if (it == aefact.end()) throw InputError(src, c.line, who, "an AEFACT with that id", std::to_string(id));
+    d = it->second;
+    // QRG CAERO1 remark: the list runs from 0 to 1 (fractions of the span or chord).
+    bool ok = d.size() >= 2 && d.front() == 0.0 && d.back() == 1.0;
+    for (std::size_t k = 1; ok && k < d.size(); ++k) ok = d[k] > d[k - 1];
+    if (!ok)
+      throw InputError(src, aefact_line.at(id), "AEFACT " + std::to_string(id) + " (" + who + ")",
+                       "increasing fractions from 0.0 to 1.0", std::to_string(d.size()) + " values");
+    return d;
+  };
+  return list(c.nspan, c.lspan, "LSPAN");
+}
+
+std::vector<double> BulkAero::chord_divisions(const BulkCaero1& c, const std::string& src) const {
+  BulkCaero1 t = c;
+  t.nspan = c.nchord, t.lspan = c.lchord;
+  try {
+    return span_divisions(t, src);
+  } catch (const InputError& e) {
+    std::string m = e.what();
+    throw InputError(src, c.line, "CAERO1 " + std::to_string(c.eid) + " LCHORD", "an AEFACT of chord fractions 0 .. 1", m);
+  }
+}
+
 BulkModel parse_nastran_bulk(const std::string& text, const std::string& source) {
   Deck d;
   d.src = source;
@@ -803,7 +964,42 @@ BulkModel parse_nastran_bulk(const std::string& text, const std::string& source)
     read_card(d, c);
   }
   if (d.elements.empty()) throw InputError(source, 0, "elements", "at least one CBAR or CBEAM", "none");
-  return Builder(d).build();
+  check_aero(d.aero, source);
+  BulkModel out = Builder(d).build();
+  out.aero = d.aero;
+  return out;
+}
+
+BulkAero read_nastran_aero(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError(path, 0, "file", "a readable NASTRAN bulk-data file", "cannot open");
+  core::note_input_file(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  Deck d;
+  d.src = path;
+  std::map<std::string, int> skipped;
+  std::vector<std::string> order;
+  for (const RawCard& r : split_cards(ss.str(), path)) {
+    if (!is_aero_card(r.name)) {
+      // The aerodynamic family this reader leaves out is named (the structure's cards are
+      // the structure reader's business).
+      const std::string& n = r.name;
+      const bool aero_family = n.rfind("AE", 0) == 0 || n.rfind("CAERO", 0) == 0 || n.rfind("PAERO", 0) == 0 ||
+                               n.rfind("SPLINE", 0) == 0 || n == "TRIM" || n == "MKAERO1" || n == "MKAERO2" ||
+                               n == "FLUTTER" || n == "FLFACT" || n == "DIVERG" || n == "CSSCHD" || n == "MONPNT1";
+      if (aero_family && skipped[n]++ == 0) order.push_back(n);
+      continue;
+    }
+    const Card c(r, path);
+    refuse_extra_fields(c);
+    read_card(d, c);
+  }
+  if (d.aero.caero1.empty()) throw InputError(path, 0, "CAERO1", "at least one CAERO1 panel", "none");
+  check_aero(d.aero, path);
+  for (const auto& n : order)
+    d.aero.not_read += (d.aero.not_read.empty() ? "" : ", ") + n + " (" + std::to_string(skipped[n]) + ")";
+  return d.aero;
 }
 
 BulkModel read_nastran_bulk(const std::string& path) {

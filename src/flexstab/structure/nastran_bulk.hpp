@@ -19,6 +19,7 @@
 // BeamProperties::EI2 = E I1 and I2 (about y, deflection along z) gives EI1 = E I2.
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,51 @@ struct BulkConstraint {
   int line = 0;
 };
 
+// ---------------------------------------------------------------------------------------
+// The static-aeroelastic (SOL 144) aerodynamic cards (QRG, "Bulk Data Entries"), read as
+// written (deck units); config/nastran_geometry turns them into lifting surfaces and plate
+// splines. Read: CAERO1 (panels and their divisions), PAERO1, AEFACT, AEROS (references and
+// the X-Z symmetry), SET1, SPLINE1.
+struct BulkCaero1 {
+  int eid = 0, pid = 0, cp = 0, nspan = 0, nchord = 0, lspan = 0, lchord = 0, igid = 0;
+  Vec3 p1 = Vec3::Zero(), p4 = Vec3::Zero();  ///< leading-edge points, basic (CP 0)
+  double x12 = 0, x43 = 0;                    ///< streamwise chords at 1 and 4
+  int line = 0;
+};
+
+struct BulkSpline1 {
+  int eid = 0, caero = 0, box1 = 0, box2 = 0, setg = 0;
+  double dz = 0;
+  int line = 0;
+};
+
+struct BulkAeros {
+  int acsid = 0, rcsid = 0;
+  double refc = 0, refb = 0, refs = 0;
+  int symxz = 0, symxy = 0;
+  int line = 0;
+};
+
+struct BulkAero {
+  std::map<int, BulkCaero1> caero1;
+  std::map<int, int> paero1;                    ///< PID -> line
+  std::map<int, std::vector<double>> aefact;    ///< SID -> values
+  std::map<int, int> aefact_line;
+  std::map<int, std::vector<int>> set1;         ///< SID -> grids (THRU expanded)
+  std::map<int, int> set1_line;
+  std::vector<BulkSpline1> spline1;
+  std::optional<BulkAeros> aeros;
+  /// read_nastran_aero: the aerodynamic cards of the deck it does not read (AESURF, TRIM,
+  /// SPLINE2, CAERO2 ...), with counts, in one line; empty when none.
+  std::string not_read;
+  bool empty() const { return caero1.empty() && spline1.empty() && !aeros; }
+  /// The division points of a CAERO1 along its span (1 -> 4) and chord (leading -> trailing
+  /// edge), fractions 0 = d_0 < ... < d_n = 1: n equal boxes (NSPAN, NCHORD) or the AEFACT
+  /// list LSPAN, LCHORD. InputError (file, line, field) on a missing or bad list.
+  std::vector<double> span_divisions(const BulkCaero1& c, const std::string& source) const;
+  std::vector<double> chord_divisions(const BulkCaero1& c, const std::string& source) const;
+};
+
 struct BulkModel {
   BeamModel beam;
   std::map<int, BulkGrid> grids;
@@ -54,6 +100,8 @@ struct BulkModel {
   /// warnings[0] (when any) lists the cards not read, with counts, in one line; further
   /// entries note approximations (PBEAM shear flexibility ignored, ...).
   std::vector<std::string> warnings;
+  /// The aerodynamic cards (empty when the deck has none).
+  BulkAero aero;
   /// Node of a grid id (BulkGrid::node); InputError if the grid is unknown or on no element.
   int node_of(int grid_id) const;
 };
@@ -61,6 +109,9 @@ struct BulkModel {
 /// Reads a bulk-data file (a whole NASTRAN input is accepted: everything before
 /// BEGIN BULK is skipped, ENDDATA ends it; INCLUDE is refused).
 BulkModel read_nastran_bulk(const std::string& path);
+/// The aerodynamic cards of a deck alone (the structure's cards are not read: a deck of
+/// panels only is fine). The same card rules and messages as read_nastran_bulk.
+BulkAero read_nastran_aero(const std::string& path);
 /// The same from text; `source` names it in messages.
 BulkModel parse_nastran_bulk(const std::string& text, const std::string& source);
 
