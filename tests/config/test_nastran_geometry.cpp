@@ -138,6 +138,79 @@ AEROS,,,1.2,16.0,9.6,0
   EXPECT_NE(m.find("from 0.0 to 1.0"), std::string::npos) << m;
 }
 
+// AESURF/AELIST: a flap on the wing's aft box row over its four inner strips (hinge at 75%)
+// and an elevator on the tail's aft half over its three outer strips (hinge at 50%), about
+// CID 10 (basic axes: hinge vector y). The same airplane in AVL has sections at the
+// controls' span ends and CONTROL lines there: every derivative, the control columns
+// included, to 1e-10.
+TEST(NastranGeometry, AesurfBoxListsAreTheAvlFilesControls) {
+  // Arrange
+  std::ofstream(dir() / "controls.bdf") << kAero << R"(CORD2R,10,,0.,0.,0.,0.,0.,1.
+,1.,0.,0.
+AESURF,1,FLAP,10,100
+AELIST,100,1004,1008,1012,1016
+AESURF,2,ELEV,10,200
+AELIST,200,2004,2006,2008
+)";
+  std::ofstream(dir() / "controls.avl") << R"(deck airplane
+0.3
+0 0 0
+19.2 1.2 16.0
+0 0 0
+SURFACE
+CAERO1 1001
+4 0.0
+YDUPLICATE
+0.0
+SECTION
+3.0 0.0 0.0 1.2 0.0 4 0.0
+CONTROL
+FLAP 1.0 0.75 0 1 0 1
+SECTION
+3.25 4.0 0.1 1.2 0.0 4 0.0
+CONTROL
+FLAP 1.0 0.75 0 1 0 1
+SECTION
+3.5 8.0 0.2 1.2 0.0
+SURFACE
+CAERO1 2001
+2 0.0
+YDUPLICATE
+0.0
+SECTION
+9.0 0.0 0.5 0.9 0.0 1 0.0
+SECTION
+9.075 0.625 0.5 0.825 0.0 3 0.0
+CONTROL
+ELEV 1.0 0.5 0 1 0 1
+SECTION
+9.3 2.5 0.5 0.6 0.0
+CONTROL
+ELEV 1.0 0.5 0 1 0 1
+)";
+  const std::string cond = "conditions:\n  - {name: c, mach: 0.3, alpha: 3.0, altitude: 1000}\n";
+  const auto deck = write_case("controls.yaml", "{nastran: controls.bdf}", cond);
+  const auto avl = write_case("controls_avl.yaml", "controls.avl", cond);
+  // Act
+  pipeline::CasePipeline a(deck, nullptr), b(avl, nullptr);
+  const auto ra = a.analyse(deck.conditions.front()), rb = b.analyse(avl.conditions.front());
+  // Assert
+  const auto& da = ra.columns.at(0).stability.derivatives;
+  const auto& db = rb.columns.at(0).stability.derivatives;
+  ASSERT_EQ(da.inputs, db.inputs);
+  EXPECT_EQ(da.inputs.back(), "ELEV");
+  EXPECT_LT((da.value - db.value).cwiseAbs().maxCoeff(), 1e-10 * db.value.cwiseAbs().maxCoeff());
+  EXPECT_GT(std::abs(da.get("Cm", "ELEV")), 0.1);
+  // A box list that is not a trailing-edge strip run is refused, naming its AELIST.
+  std::ofstream(dir() / "bad_controls.bdf") << kAero << "AESURF,1,FLAP,0,100\nAELIST,100,1004,1007\n";
+  const std::string m = expect_input_error("bad_controls.yaml", "{nastran: bad_controls.bdf}", cond);
+  EXPECT_NE(m.find("AELIST 100 (AESURF FLAP)"), std::string::npos) << m;
+  // An AESURF without its AELIST.
+  std::ofstream(dir() / "no_list.bdf") << kAero << "AESURF,1,FLAP,0,100\n";
+  const std::string m2 = expect_input_error("no_list.yaml", "{nastran: no_list.bdf}", cond);
+  EXPECT_NE(m2.find("AESURF 1 ALID1: expected an AELIST with that id"), std::string::npos) << m2;
+}
+
 namespace {
 // The stick airplane's half deck with the wing panel, its SPLINE1 over the chord grids and
 // AEROS SYMXZ = 1 (so the deck is a half model).

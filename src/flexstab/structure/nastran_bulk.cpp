@@ -279,7 +279,8 @@ int element_id(Deck& d, const Card& c) {
 int data_fields(const std::string& card) {
   static const std::map<std::string, int> n = {{"GRID", 8},   {"CORD2R", 11}, {"MAT1", 12},   {"PBAR", 19},
                                                {"CBAR", 16},   {"CBEAM", 18},  {"CONM2", 14},  {"RBAR", 9},
-                                               {"CAERO1", 16}, {"PAERO1", 7},  {"AEROS", 7},   {"SPLINE1", 10}};
+                                               {"CAERO1", 16}, {"PAERO1", 7},  {"AEROS", 7},   {"SPLINE1", 10},
+                                               {"AESURF", 16}};
   const auto it = n.find(card);
   return it == n.end() ? -1 : it->second;
 }
@@ -582,6 +583,40 @@ void read_card(Deck& d, const Card& c) {
     if (g.empty()) c.fail(1, "G1", "at least one grid", "none");
     d.aero.set1[sid] = g;
     d.aero.set1_line[sid] = c.line();
+  } else if (n == "AELIST") {
+    const int sid = c.integer(0, "SID");
+    if (d.aero.aelist.count(sid)) c.fail(0, "SID", "a unique AELIST id", std::to_string(sid) + " twice");
+    std::vector<int> e;
+    for (int k = 1; k < c.size(); ++k) {
+      if (c.blank(k)) continue;
+      if (c.text(k) == "THRU") {
+        if (e.empty() || k + 1 >= c.size()) c.fail(k, "THRU", "Ei THRU Ej", "a dangling THRU");
+        const int to = c.integer(k + 1, "E (after THRU)");
+        if (to < e.back()) c.fail(k + 1, "E (after THRU)", ">= " + std::to_string(e.back()), std::to_string(to));
+        for (int x = e.back() + 1; x <= to; ++x) e.push_back(x);
+        ++k;
+        continue;
+      }
+      e.push_back(c.integer(k, "E" + std::to_string(e.size() + 1)));
+    }
+    if (e.empty()) c.fail(1, "E1", "at least one aerodynamic box", "none");
+    d.aero.aelist[sid] = e;
+    d.aero.aelist_line[sid] = c.line();
+  } else if (n == "AESURF") {
+    BulkAesurf a;
+    a.id = c.integer(0, "ID");
+    a.label = c.text(1);
+    if (a.label.empty()) c.fail(1, "LABEL", "the control's name", "blank");
+    for (const auto& o : d.aero.aesurf)
+      if (o.label == a.label || o.id == a.id) c.fail(0, "ID, LABEL", "a control id and label no other AESURF has", a.label);
+    a.cid1 = c.integer(2, "CID1");
+    a.alid1 = c.integer(3, "ALID1");
+    if (!c.blank(4) || !c.blank(5)) c.fail(4, "CID2, ALID2", "blank (one box list per control is read)", c.text(4) + " " + c.text(5));
+    const double eff = c.real(6, "EFF", 1.0);
+    if (eff != 1.0) c.fail(6, "EFF", "1.0 or blank (use corrections.coefficients for an effectiveness)", num(eff));
+    if (!c.blank(7) && c.text(7) != "LDW") c.fail(7, "LDW", "LDW or blank (the deflection's downwash is always modelled)", c.text(7));
+    a.line = c.line();
+    d.aero.aesurf.push_back(a);
   } else if (n == "SPLINE1") {
     BulkSpline1 sp;
     sp.eid = c.integer(0, "EID");
@@ -885,7 +920,8 @@ int BulkModel::node_of(int grid_id) const {
 
 namespace {
 bool is_aero_card(const std::string& n) {
-  return n == "CAERO1" || n == "PAERO1" || n == "AEFACT" || n == "AEROS" || n == "SET1" || n == "SPLINE1";
+  return n == "CAERO1" || n == "PAERO1" || n == "AEFACT" || n == "AEROS" || n == "SET1" || n == "SPLINE1" ||
+         n == "AESURF" || n == "AELIST";
 }
 
 // Cross-references of the aerodynamic cards: each CAERO1's PAERO1 and AEFACT lists, box ids
@@ -954,6 +990,23 @@ std::vector<double> BulkAero::chord_divisions(const BulkCaero1& c, const std::st
   }
 }
 
+namespace {
+// Each AESURF's hinge axis (its CID1's y axis, QRG AESURF) and its AELIST.
+void resolve_aesurf(Deck& d) {
+  for (auto& a : d.aero.aesurf) {
+    if (!d.aero.aelist.count(a.alid1))
+      throw InputError(d.src, a.line, "AESURF " + std::to_string(a.id) + " ALID1", "an AELIST with that id (the control's boxes)",
+                       std::to_string(a.alid1) + " not defined");
+    if (a.cid1 == 0) {
+      a.hinge_axis = Vec3::UnitY();
+      continue;
+    }
+    const Frame f = Builder(d).frame(a.cid1, a.line);
+    a.hinge_axis = f.R.row(1).transpose();
+  }
+}
+}  // namespace
+
 BulkModel parse_nastran_bulk(const std::string& text, const std::string& source) {
   Deck d;
   d.src = source;
@@ -965,6 +1018,7 @@ BulkModel parse_nastran_bulk(const std::string& text, const std::string& source)
   }
   if (d.elements.empty()) throw InputError(source, 0, "elements", "at least one CBAR or CBEAM", "none");
   check_aero(d.aero, source);
+  resolve_aesurf(d);
   BulkModel out = Builder(d).build();
   out.aero = d.aero;
   return out;
@@ -981,6 +1035,12 @@ BulkAero read_nastran_aero(const std::string& path) {
   std::map<std::string, int> skipped;
   std::vector<std::string> order;
   for (const RawCard& r : split_cards(ss.str(), path)) {
+    if (r.name == "CORD2R") {  // the controls' hinge frames
+      const Card c(r, path);
+      refuse_extra_fields(c);
+      read_card(d, c);
+      continue;
+    }
     if (!is_aero_card(r.name)) {
       // The aerodynamic family this reader leaves out is named (the structure's cards are
       // the structure reader's business).
@@ -997,6 +1057,7 @@ BulkAero read_nastran_aero(const std::string& path) {
   }
   if (d.aero.caero1.empty()) throw InputError(path, 0, "CAERO1", "at least one CAERO1 panel", "none");
   check_aero(d.aero, path);
+  resolve_aesurf(d);
   for (const auto& n : order)
     d.aero.not_read += (d.aero.not_read.empty() ? "" : ", ") + n + " (" + std::to_string(skipped[n]) + ")";
   return d.aero;

@@ -64,6 +64,15 @@ struct BulkSpline1 {
   int line = 0;
 };
 
+/// A control surface: the boxes of AELIST ALID1 rotating about the y axis of CID1.
+struct BulkAesurf {
+  int id = 0;
+  std::string label;
+  int cid1 = 0, alid1 = 0;
+  Vec3 hinge_axis = Vec3::UnitY();  ///< CID1's y axis in basic (positive deflection: right hand about it)
+  int line = 0;
+};
+
 struct BulkAeros {
   int acsid = 0, rcsid = 0;
   double refc = 0, refb = 0, refs = 0;
@@ -79,6 +88,9 @@ struct BulkAero {
   std::map<int, std::vector<int>> set1;         ///< SID -> grids (THRU expanded)
   std::map<int, int> set1_line;
   std::vector<BulkSpline1> spline1;
+  std::vector<BulkAesurf> aesurf;
+  std::map<int, std::vector<int>> aelist;       ///< SID -> boxes (THRU expanded)
+  std::map<int, int> aelist_line;
   std::optional<BulkAeros> aeros;
   /// read_nastran_aero: the aerodynamic cards of the deck it does not read (AESURF, TRIM,
   /// SPLINE2, CAERO2 ...), with counts, in one line; empty when none.
