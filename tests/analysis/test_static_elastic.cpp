@@ -353,3 +353,76 @@ TEST(StaticElastic, SpeedDerivativesAreTheMachAndDynamicPressureTangentOfFullSol
     if (k.alpha > 0) EXPECT_GT(std::abs(got[0] - r0->analyse(fc).speed_derivatives->get("CL", "u")), 0.05 * std::abs(got[0]));
   }
 }
+
+// A canard on a flexible fuselage, checked by hand (issue 14): an all-moving canard rides
+// rigidly on the forward end N of a fuselage beam clamped at the wing (fixed-free; the wing
+// rigid on the clamp node). The canard's normal force per radian of canard incidence,
+// P = q sum(dCp_i A_i n_z,i) (the rigid solution, wing interference included), acting at
+// its centre of pressure a distance d aft of N, loads the cantilever of length L with P and
+// the couple -P d at N: the end rotation, nose up, is theta = P L (L - 2 d) / (2 EI) per
+// radian (Euler-Bernoulli, Timoshenko & Gere: P L^2 / 2EI for the force, M L / EI for the
+// couple; the Hermite elements are exact for end loads). The canard's incidence is then
+// delta + theta_e with theta_e = k (delta + theta_e), k = P L (L - 2 d) / (2 EI), so every
+// canard derivative of the elastic airplane is the rigid one over (1 - k); measured 1e-9.
+TEST(StaticElastic, CanardOnAFlexibleFuselageGainsOneOverOneMinusK) {
+  // Arrange: wing x 4..5 (span 10), canard x 0.5..1.1 (span 3) with an all-moving control,
+  // fuselage from the clamp at x = 4.5 forward to N at x = 1.1 (L = 3.4 m).
+  config::AvlGeometry g = support::header(10.0, 1.0, 10.0, 4.25);
+  config::AvlSurface wing, canard;
+  wing.name = "wing", wing.nchord = 4, wing.yduplicate = true;
+  wing.sections = {support::section(4.0, 0, 0, 1.0, 8), support::section(4.0, 5.0, 0, 1.0)};
+  canard.name = "canard", canard.nchord = 4, canard.yduplicate = true;
+  canard.sections = {support::section(0.5, 0, 0, 0.6, 4), support::section(0.5, 1.5, 0, 0.6)};
+  for (auto& s : canard.sections) {
+    config::AvlControl c;
+    c.name = "canard", c.gain = 1.0, c.xhinge = 0.0, c.hinge_vector = {0, 1, 0}, c.sgn_dup = 1.0;
+    s.controls.push_back(c);
+  }
+  g.surfaces = {wing, canard};
+  const geometry::PanelSet ps = geometry::build_panels(g);
+  constexpr double EI = 1.2e6, q = 6000.0;
+  structure::BeamModel model;
+  structure::ElasticAxis fus;
+  fus.name = "fuselage";
+  fus.plane_normal = Vec3::UnitY();
+  for (int k = 0; k <= 4; ++k) fus.nodes.emplace_back(4.5 - 3.4 * k / 4.0, 0.0, 0.0);
+  structure::BeamProperties p;
+  p.EI1 = p.EI2 = EI, p.GJ = 1e6;
+  fus.elements.assign(4, p);
+  model.add_axis(fus);
+  const structure::AssembledModel am = structure::assemble(model);
+  const int clamp = 0, nose = 4;
+  const analysis::RigidAerodynamics rigid(ps, config::reference_of(g), 0.3, 0.0, aero::AicOptions{}, aero::AeroCorrections{},
+                                          aero::ForceModel::linear);
+  // The hand calculation's aerodynamic input: the canard's force and centre per radian.
+  analysis::FlightCondition zero, unit;
+  unit.delta = {1.0};
+  zero.delta = {0.0};
+  const Eigen::VectorXd dcp = rigid.pressures(unit) - rigid.pressures(zero);
+  double P = 0.0, Px = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.surfaces[ps.strips[ps.strip[i]].surface].name.rfind("canard", 0) != 0) continue;
+    const double f = q * dcp(static_cast<Eigen::Index>(i)) * ps.area[i] * ps.normal(i).z();
+    P += f, Px += f * ps.centroid(i).x();
+  }
+  const double d = Px / P - 1.1, L = 3.4;
+  const double k = P * L * (L - 2.0 * d) / (2.0 * EI);
+  ASSERT_GT(k, 0.05);
+  ASSERT_LT(k, 0.5);
+  // Act: the canard rigid on N, or carried by the fuselage axis' beam spline (its points
+  // all lie ahead of N, so they ride on N too: the same attachment).
+  const auto r = rigid.analyse(zero).derivatives;
+  const structure::SurfaceLoading rigid_on_n{{}, {}, {{"wing", 0, clamp, 0}, {"canard", 0, nose, 0}}};
+  const structure::SurfaceLoading on_axis{{{0, "canard", 0, 0}}, {}, {{"wing", 0, clamp, 0}}};
+  for (const auto* loading : {&rigid_on_n, &on_axis}) {
+    const auto coupling = structure::couple(ps, 1.0, am, &model, *loading);
+    const analysis::AeroelasticOperators ops(rigid, coupling, 1.0);
+    const auto e = analysis::StaticElastic(ops, structure::fixed_free_flexibility(am, clamp), q).analyse(zero).derivatives;
+    // Assert: every output's canard derivative.
+    for (const char* out : {"CL", "Cm"}) {
+      const double want = r.get(out, "canard") / (1.0 - k);
+      EXPECT_NEAR(e.get(out, "canard"), want, 1e-9 * std::abs(r.get("CL", "canard"))) << out;
+    }
+    EXPECT_GT(e.get("CL", "canard"), 1.05 * r.get("CL", "canard"));
+  }
+}
