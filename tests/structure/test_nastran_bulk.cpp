@@ -452,3 +452,29 @@ TEST(NastranBulk, AHalfModelWithANodeOnTheOtherSideIsRefused) {
   BeamModel b = parse_nastran_bulk(support::stick_airplane_deck(false), "full").beam;
   EXPECT_THROW(mirror_half_model(b, 1e-6), InputError);
 }
+
+// QRG BAROR: blank CBAR PID and orientation fields take the BAROR entry's (the deck's
+// defaults); the cantilever written that way is the one with every field given. Without a
+// BAROR the blank orientation is one clear error at the CBAR.
+TEST(NastranBulk, BlankCbarFieldsTakeTheBarorDefaults) {
+  // Arrange
+  std::ostringstream blank;
+  for (int i = 0; i <= 10; ++i) blank << "GRID," << i + 1 << ",," << kL * i / 10 << ",0.,0.\n";
+  blank << "MAT1,1,7.0E10,,0.3,2700.\nPBAR,7,1,0.01,2.0E-5,8.0E-5,5.0E-5\n";
+  for (int i = 0; i < 10; ++i) blank << "CBAR," << i + 1 << ",," << i + 1 << "," << i + 2 << "\n";
+  const std::string with_baror = blank.str() + "BAROR,,7,,,0.,1.,0.\n";
+  // Act
+  const BulkModel a = parse_nastran_bulk(with_baror, "baror");
+  std::string explicit_deck = cantilever_deck("0.,1.,0.");
+  const BulkModel b = parse_nastran_bulk(explicit_deck, "explicit");
+  // Assert
+  const AssembledModel ka = assemble(a.beam), kb = assemble(b.beam);
+  EXPECT_LT((ka.K - kb.K).cwiseAbs().maxCoeff(), 1e-12 * kb.K.cwiseAbs().maxCoeff());
+  try {
+    parse_nastran_bulk(blank.str(), "no baror");
+    FAIL() << "a blank orientation without BAROR was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("CBAR 1 X1/G0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("BAROR"), std::string::npos) << e.what();
+  }
+}

@@ -217,6 +217,13 @@ struct Element {
   bool beam = false;
   std::optional<int> g0;
   Vec3 v = Vec3::Zero();
+  bool default_pid = false, default_orientation = false;  // blank: BAROR/BEAMOR's (QRG)
+  int line = 0;
+};
+// BAROR / BEAMOR: the defaults of blank CBAR / CBEAM fields (QRG).
+struct Orientation {
+  std::optional<int> pid, g0;
+  std::optional<Vec3> v;
   int line = 0;
 };
 struct Conm2 {
@@ -243,6 +250,7 @@ struct Deck {
   std::map<int, Section> sections;
   std::map<int, std::string> other_props;
   std::vector<Element> elements;
+  std::optional<Orientation> baror, beamor;
   std::vector<Conm2> masses;
   std::vector<Rigid> rigids;
   std::vector<BulkConstraint> spcs, suports;
@@ -280,7 +288,7 @@ int data_fields(const std::string& card) {
   static const std::map<std::string, int> n = {{"GRID", 8},   {"CORD2R", 11}, {"MAT1", 12},   {"PBAR", 19},
                                                {"CBAR", 16},   {"CBEAM", 18},  {"CONM2", 14},  {"RBAR", 9},
                                                {"CAERO1", 16}, {"PAERO1", 7},  {"AEROS", 7},   {"SPLINE1", 10},
-                                               {"AESURF", 16}};
+                                               {"AESURF", 16}, {"BAROR", 8},   {"BEAMOR", 8}};
   const auto it = n.find(card);
   return it == n.end() ? -1 : it->second;
 }
@@ -400,12 +408,16 @@ void read_card(Deck& d, const Card& c) {
     Element e;
     e.beam = n == "CBEAM";
     e.eid = element_id(d, c);
-    e.pid = c.integer(1, "PID", e.eid);  // QRG: PID defaults to EID
+    e.pid = c.integer(1, "PID", e.eid);  // QRG: PID defaults to EID (or to BAROR/BEAMOR's PID)
+    e.default_pid = c.blank(1);
     e.ga = c.integer(2, "GA");
     e.gb = c.integer(3, "GB");
     if (e.ga == e.gb) c.fail(3, "GB", "a grid other than GA", std::to_string(e.gb));
-    if (c.blank(4)) c.fail(4, "X1/G0", "an orientation vector X1 X2 X3 or a grid G0 (BAROR/BEAMOR defaults are not read)", "blank");
-    if (parse_integer(c.text(4)) && c.blank(5) && c.blank(6)) {
+    if (c.blank(4) && c.blank(5) && c.blank(6)) {
+      e.default_orientation = true;  // BAROR/BEAMOR's, resolved when the deck is read
+    } else if (c.blank(4)) {
+      c.fail(4, "X1/G0", "an orientation vector X1 X2 X3 or a grid G0", "blank");
+    } else if (parse_integer(c.text(4)) && c.blank(5) && c.blank(6)) {
       e.g0 = c.integer(4, "G0");
     } else {
       e.v = Vec3(c.real(4, "X1"), c.real(5, "X2", 0.0), c.real(6, "X3", 0.0));
@@ -419,6 +431,19 @@ void read_card(Deck& d, const Card& c) {
     if (e.beam && (!c.blank(16) || !c.blank(17))) c.fail(16, "SA/SB", "blank (warping scalar points are not read)", c.text(16) + " " + c.text(17));
     e.line = c.line();
     d.elements.push_back(e);
+  } else if (n == "BAROR" || n == "BEAMOR") {
+    auto& slot = n == "BAROR" ? d.baror : d.beamor;
+    if (slot) c.fail_card(n, "one " + n + " entry (QRG)", "a second one");
+    Orientation o;
+    if (!c.blank(1)) o.pid = c.integer(1, "PID");
+    if (!c.blank(4)) {
+      if (parse_integer(c.text(4)) && c.blank(5) && c.blank(6)) o.g0 = c.integer(4, "G0");
+      else o.v = Vec3(c.real(4, "X1"), c.real(5, "X2", 0.0), c.real(6, "X3", 0.0));
+    }
+    if (n == "BAROR" && !c.blank(7) && c.text(7) != "GGG" && c.text(7) != "BGG")
+      c.fail(7, "OFFT", "GGG, BGG or blank (offsets are not read)", c.text(7));
+    o.line = c.line();
+    slot = o;
   } else if (n == "CONM2") {
     Conm2 m;
     m.eid = element_id(d, c);
@@ -1017,6 +1042,20 @@ BulkModel parse_nastran_bulk(const std::string& text, const std::string& source)
     read_card(d, c);
   }
   if (d.elements.empty()) throw InputError(source, 0, "elements", "at least one CBAR or CBEAM", "none");
+  // Blank CBAR/CBEAM fields take the BAROR/BEAMOR values (QRG BAROR, BEAMOR).
+  for (auto& e : d.elements) {
+    const auto& o = e.beam ? d.beamor : d.baror;
+    const std::string card = e.beam ? "CBEAM " : "CBAR ";
+    if (e.default_pid && o && o->pid) e.pid = *o->pid;
+    if (!e.default_orientation) continue;
+    if (!o || (!o->g0 && !o->v))
+      throw InputError(source, e.line, card + std::to_string(e.eid) + " X1/G0",
+                       std::string("an orientation vector X1 X2 X3 or a grid G0, or a ") + (e.beam ? "BEAMOR" : "BAROR") +
+                           " entry giving the default",
+                       "blank");
+    e.g0 = o->g0;
+    if (o->v) e.v = *o->v;
+  }
   check_aero(d.aero, source);
   resolve_aesurf(d);
   BulkModel out = Builder(d).build();
