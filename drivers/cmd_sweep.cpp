@@ -202,9 +202,11 @@ void add_sweep_command(CLI::App& app, Action& action) {
             changed.size(), changed.empty() ? "none" : some_names(changed), gone.size(),
             gone.empty() ? "none" : some_names(gone));
         if (a->changed == "refuse")
-          throw InputError(c.file, 0, "output.file", "a sweep file recorded from this case's inputs (--changed refuse)",
-                           c.sweep_file + " holds " + what +
-                               "; rerun with --changed recompute, or give another output.file");
+          // The remedy in `expected`: a long `found` (paths, case names) is cut at 300 characters.
+          throw InputError(c.file, 0, "output.file",
+                           "a sweep file recorded from this case's inputs (--changed refuse; rerun with --changed "
+                           "recompute, or give another output.file)",
+                           c.sweep_file + " holds " + what);
         if (world.rank() == 0)
           std::cout << "flexstab sweep: " << c.sweep_file << " holds " << what
                     << ": the first are recomputed, the others removed (--changed refuse to stop instead)\n";

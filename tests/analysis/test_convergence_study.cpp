@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/analysis/convergence_study.hpp"
 #include "tests/support/solve.hpp"
 #include "tests/support/wings.hpp"
@@ -52,7 +53,7 @@ TEST(ConvergenceStudy, RichardsonLandsOnBonneyForARectangularWing) {
 TEST(ConvergeCommand, AStudyWhoseFinestLevelCannotFitIsRefusedBeforeTheFirstLevel) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // 20 levels of ratio 2: the finest at refine 2^19, about 1.7e14 panels.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "flexstab-converge-huge";
+  const std::filesystem::path dir = flexstab::support::scratch_dir() / "flexstab-converge-huge";
   std::filesystem::create_directories(dir);
   const std::string cmd = std::string(std::getenv("FLEXSTAB_EXE")) + " converge " + FLEXSTAB_SOURCE_DIR +
                           "/examples/transport/transport.avl --levels 20 > " + (dir / "log.txt").string() + " 2>&1";

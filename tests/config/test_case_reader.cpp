@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string write_case(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "flexstab-case-tests";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-case-tests";
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;
@@ -130,7 +131,7 @@ TEST(CommandLine, BadInputExitsNonZeroWithOneMessage) {
   const std::string exe = std::getenv("FLEXSTAB_EXE") ? std::getenv("FLEXSTAB_EXE") : "";
   if (exe.empty()) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   const std::string geo = std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl";
-  const std::string out = (fs::temp_directory_path() / "flexstab-cli.txt").string();
+  const std::string out = (flexstab::support::scratch_dir() / "flexstab-cli.txt").string();
   const int rc = std::system((exe + " aero " + geo + " --mach 1.005 > " + out + " 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   std::ifstream in(out);
@@ -176,7 +177,7 @@ TEST(CaseReader, ConflictingOrIncompleteAirDataIsRefused) {
 TEST(CaseReader, ExternalCsvStructureWithPlateSplinesIsRead) {
   // Arrange: a 4-node external model (ids 11..14 on a square), K and M diagonal 24 x 24
   // (the readers' own checks are in tests/structure; this checks the case wiring).
-  const fs::path dir = fs::temp_directory_path() / "flexstab-case-tests";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-case-tests";
   fs::create_directories(dir);
   std::ofstream(dir / "nodes.csv") << "# id, x, y, z\n11,0,0,0\n12,1,0,0\n13,0,1,0\n14,1,1,0\n";
   for (const char* name : {"k.csv", "m.csv"}) {
@@ -210,7 +211,7 @@ TEST(CaseReader, ErrorEstimateIsOptInAndRefusesPerPanelCorrections) {
   EXPECT_TRUE(c.error_estimate);
   EXPECT_EQ(c.refine, 2.0);
   // A pressure increment per panel belongs to this paneling only (line 15: paneling).
-  const std::string csv = (fs::temp_directory_path() / "flexstab-case-tests" / "dcp.csv").string();
+  const std::string csv = (flexstab::support::scratch_dir() / "flexstab-case-tests" / "dcp.csv").string();
   {
     std::ofstream out(csv);
     for (int i = 0; i < 96; ++i) out << "0.01\n";
@@ -259,7 +260,7 @@ SECTION
 
 std::string run(const std::string& args, const std::string& tag) {
   const std::string exe = std::getenv("FLEXSTAB_EXE");
-  const std::string out = (fs::temp_directory_path() / ("flexstab-sm-" + tag + ".txt")).string();
+  const std::string out = (flexstab::support::scratch_dir() / ("flexstab-sm-" + tag + ".txt")).string();
   const int rc = std::system((exe + " " + args + " > " + out + " 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0) << args;
   std::ifstream in(out);
@@ -370,7 +371,7 @@ TEST(CommandLine, NegativeOrNonFiniteMachIsRefusedNotReplacedByTheFilesMach) {
   const std::string exe = std::getenv("FLEXSTAB_EXE") ? std::getenv("FLEXSTAB_EXE") : "";
   if (exe.empty()) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   const std::string geo = std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl";
-  const std::string out = (fs::temp_directory_path() / "flexstab-cli-mach.txt").string();
+  const std::string out = (flexstab::support::scratch_dir() / "flexstab-cli-mach.txt").string();
   for (const std::string m : {"-0.5", "nan", "inf"}) {
     const int rc = std::system((exe + " aero " + geo + " --mach=" + m + " > " + out + " 2>&1").c_str());
     EXPECT_EQ(WEXITSTATUS(rc), 2) << m;
@@ -386,7 +387,7 @@ TEST(CommandLine, NegativeOrNonFiniteMachIsRefusedNotReplacedByTheFilesMach) {
 TEST(CaseReader, AnOp4ModelTakesItsNodePositionsFromTheCaseOrIsRefusedSayingSo) {
   // Arrange: an OP4 file with the stiffness, the mass and a 4 x 4 node table (id, x, y, z)
   // of a four-node model; one case names the node matrix, the other gives no positions.
-  const fs::path dir = fs::temp_directory_path() / "flexstab-case-tests";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-case-tests";
   fs::create_directories(dir);
   Eigen::MatrixXd nodes(4, 4);
   nodes << 11, 0, 0, 0, 12, 1, 0, 0, 13, 0, 1, 0, 14, 1, 1, 0;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/input_fingerprint.hpp"
 
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
+  const fs::path d = flexstab::support::scratch_dir() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

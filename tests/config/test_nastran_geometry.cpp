@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/nastran_geometry.hpp"
 #include "flexstab/core/error.hpp"
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path dir() {
-  const fs::path d = fs::temp_directory_path() / "flexstab-nastran-geometry";
+  const fs::path d = flexstab::support::scratch_dir() / "flexstab-nastran-geometry";
   fs::create_directories(d);
   return d;
 }

@@ -2,6 +2,8 @@
 // command line as a user would, and must end in one clear message and the exit status of
 // the table in docs/architecture.md, never a crash, a hang or a defect's exit 1.
 #include <gtest/gtest.h>
+
+#include "tests/support/scratch.hpp"
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -100,7 +102,7 @@ TEST_P(BadInput, EndsInOneClearMessageAndItsExitStatus) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   const Entry& e = GetParam();
   // Act
-  const Ran r = run(e, fs::temp_directory_path() / ("flexstab-bad-input-" + name_of({e, 0})));
+  const Ran r = run(e, flexstab::support::scratch_dir() / ("flexstab-bad-input-" + name_of({e, 0})));
   // Assert: the status asked for (or an input/analysis error where '-'); never 1 (a
   // defect), 124 (a hang), or a signal.
   if (e.exit == "-") EXPECT_TRUE(r.status == 2 || r.status == 3) << r.status << "\n" << r.output;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
@@ -33,7 +34,7 @@ struct Ran {
 };
 
 Ran run_aero(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / "flexstab-aero-test";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-aero-test";
   fs::create_directories(dir);
   const std::string cmd = std::string(std::getenv("FLEXSTAB_EXE")) + " aero " + args + " > " + (dir / "out").string() +
                           " 2> " + (dir / "err").string();

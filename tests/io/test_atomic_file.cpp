@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/io/atomic_file.hpp"
 #include "flexstab/io/hdf5_file.hpp"
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = flexstab::support::scratch_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/pipeline/case_pipeline.hpp"
 
@@ -39,7 +40,7 @@ Ran flexstab_cli(const std::string& args, const fs::path& dir) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = flexstab::support::scratch_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

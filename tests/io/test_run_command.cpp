@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/case_input.hpp"
@@ -46,7 +47,7 @@ std::vector<double> read_vector(hid_t file, const std::string& path) {
 TEST(RunCommand, WritesResultsMatchingTheLibrary) {
   const char* exe = std::getenv("FLEXSTAB_EXE");
   if (!exe) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
-  const fs::path dir = fs::temp_directory_path() / "flexstab-run-test";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-run-test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string geo = std::string(FLEXSTAB_SOURCE_DIR) + "/examples/transport/transport.avl";
@@ -144,7 +145,7 @@ void expect_columns_match(const nlohmann::json& cols, const pipeline::ConditionA
   }
 }
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = flexstab::support::scratch_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -181,6 +182,38 @@ conditions:
 )" + conditions;
 }
 }  // namespace
+
+// The shipped SOL 144 example (examples/nastran): a half-model deck in inch-lbf-s with
+// WTMASS, its CAERO1 panels, SPLINE1 splines and elevator AESURF, run as it is. The mass by
+// hand: CONM2 350 lb per wing, 1200 + 60 + 400 lb on the plane (doubled), the fuselage bar
+// 0.4 lb/in x 400 in (doubled), the wing bar (0.3 + 0.02) lb/in over 300.375 in per side,
+// times WTMASS = 0.0025900791 lbf s^2/in per lb, 1 lbf s^2/in = 4.4482216152605/0.0254 kg.
+TEST(RunCommand, TheShippedSol144DeckRunsAsItIs) {
+  if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  // Arrange
+  const fs::path dir = fresh_dir("flexstab-run-sol144");
+  const fs::path src = fs::path(FLEXSTAB_SOURCE_DIR) / "examples/nastran";
+  fs::copy_file(src / "light_twin.bdf", dir / "light_twin.bdf");
+  std::ifstream in(src / "sol144.yaml");
+  const std::string yaml(std::istreambuf_iterator<char>(in), {});
+  // Act
+  const Ran r = run_case(dir, yaml);
+  // Assert
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto file = nlohmann::json::parse(std::ifstream(dir / "results-sol144" / "summary.json"));
+  const double lb = 2 * 350.0 + 2 * (1200.0 + 60.0 + 400.0) + 2 * 0.4 * 400.0 + 2 * 0.32 * std::hypot(15.0, 300.0);
+  const double kg = lb * 0.0025900791 * 4.4482216152605 / 0.0254;
+  EXPECT_NEAR(file["structure"]["mass_kg"].get<double>(), kg, 1e-9 * kg);
+  const auto& cols = file["conditions"][1]["sdss"]["columns"];
+  ASSERT_EQ(cols.size(), 3u);
+  for (const auto& c : cols) {
+    EXPECT_EQ(c["trim"], "option 1");
+    EXPECT_LT(std::abs(c["trim_result"]["moment_residual"].get<double>()), 1e-10);
+  }
+  // Every surface carried (the fin, in the plane of symmetry, once), and no NaN.
+  EXPECT_EQ(file["conditions"][0]["sdss"]["elastic"]["surfaces_carried_by"].size(), 5u);
+  EXPECT_EQ(r.output.find("nan"), std::string::npos);
+}
 
 TEST(RunCommand, FlexibleTransportGivesTrimmedRigidAndStaticElasticColumns) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";

@@ -8,6 +8,8 @@
 // ft-slug units gives the same roots.
 #include <gtest/gtest.h>
 
+#include "tests/support/scratch.hpp"
+
 #include <cmath>
 #include <complex>
 #include <cstdlib>
@@ -22,7 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / "flexstab-stability-test";
+  const fs::path d = flexstab::support::scratch_dir() / "flexstab-stability-test";
   fs::create_directories(d);
   return d;
 }

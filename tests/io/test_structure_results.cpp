@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/io/hdf5_file.hpp"
 #include "flexstab/io/structure_results.hpp"
@@ -141,7 +142,7 @@ TEST(StructureResults, WritesModelModesAndFlexibilityReadBackUnchanged) {
   const AssembledModel a = assemble(model);
   const NormalModes nm = free_free_modes(a, 6);
   const Eigen::MatrixXd G = free_free_flexibility(a);
-  const fs::path dir = fs::temp_directory_path() / "flexstab-structure-results-test";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-structure-results-test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path h5 = dir / "results.h5", xdmf = dir / "structure.xdmf";
@@ -231,7 +232,7 @@ TEST(StructureResults, XdmfReferencesExistingDatasetsWithTheirDimensions) {
   const BeamModel model = jointed_beam();
   const AssembledModel a = assemble(model);
   const NormalModes nm = free_free_modes(a, 4);
-  const fs::path dir = fs::temp_directory_path() / "flexstab-structure-xdmf-test";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-structure-xdmf-test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path h5 = dir / "results.h5", xdmf = dir / "structure.xdmf";
@@ -290,7 +291,7 @@ TEST(StructureResults, XdmfReferencesExistingDatasetsWithTheirDimensions) {
 TEST(StructureResults, RefusesMismatchedModesAndFlexibility) {
   const AssembledModel a = assemble(jointed_beam());
   NormalModes nm = free_free_modes(a, 2);
-  const fs::path h5 = fs::temp_directory_path() / "flexstab-structure-refuse.h5";
+  const fs::path h5 = flexstab::support::scratch_dir() / "flexstab-structure-refuse.h5";
   fs::remove(h5);
   const Eigen::MatrixXd wrong = Eigen::MatrixXd::Zero(5, 5);
   {

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/core/units.hpp"
 #include "flexstab/geometry/panel_set.hpp"
@@ -72,7 +73,7 @@ fs::path write_case(const fs::path& dir, const std::string& file) {
 
 TEST(Sweep, FailedCaseIsRecordedAndTheOthersComplete) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-fail";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-fail";
   fs::remove_all(dir);
   const auto yaml = write_case(dir, "s.h5");
   EXPECT_EQ(run("sweep " + yaml.string(), dir / "log.txt"), 4);  // 4: some cases failed
@@ -117,7 +118,7 @@ TEST(Sweep, FailedCaseIsRecordedAndTheOthersComplete) {
 
 TEST(Sweep, StoppedSweepResumesToTheUninterruptedResult) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-resume";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-resume";
   fs::remove_all(dir);
   const auto whole = write_case(dir / "whole", "s.h5");
   const auto parts = write_case(dir / "parts", "s.h5");
@@ -149,7 +150,7 @@ TEST(Sweep, TwoRanksWriteTheSameCasesAsOne) {
   const char* exe = std::getenv("FLEXSTAB_EXE");
   const char* mpiexec = std::getenv("FLEXSTAB_MPIEXEC");
   if (!exe || !mpiexec) GTEST_SKIP() << "FLEXSTAB_EXE / FLEXSTAB_MPIEXEC not set (run through ctest)";
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-ranks";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-ranks";
   fs::remove_all(dir);
   const auto one = write_case(dir / "one", "s.h5");
   const auto two = write_case(dir / "two", "s.h5");
@@ -186,7 +187,7 @@ TEST(Sweep, AltitudeAndCgAxesGiveTrimmedElasticColumnsPerCase) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Arrange: the flexible transport example swept over two altitudes and two c.g.
   // positions, every case trimmed.
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-sdss";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-sdss";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path src = fs::path(FLEXSTAB_SOURCE_DIR) / "examples/transport";
@@ -230,7 +231,7 @@ TEST(Sweep, AFileSizeLimitExitsFiveAndKeepsTheRoundsAlreadyPublished) {
   // sweep file with all three (60 kB, the fold after round 3) does not. SIGXFSZ ignored, so
   // write(2) fails with EFBIG as it fails with ENOSPC on a full disk; PMIx's hash store (its
   // default keeps files larger than the limit).
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-efbig";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-efbig";
   fs::remove_all(dir);
   const auto yaml = write_case(dir, "s.h5");
   // Act
@@ -271,7 +272,7 @@ TEST(Sweep, AFileSizeLimitExitsFiveAndKeepsTheRoundsAlreadyPublished) {
 TEST(Sweep, ASecondSweepOnTheSameOutputRefusesWhileTheFirstHoldsTheLock) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Arrange: the lock of a live run on this host (this test process stands for it).
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-locked";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-locked";
   fs::remove_all(dir);
   const auto yaml = write_case(dir, "s.h5");
   std::ofstream(dir / "s.h5.lock") << flexstab::io::host_name() << " " << ::getpid() << "\n";
@@ -291,7 +292,7 @@ TEST(Sweep, ASecondSweepOnTheSameOutputRefusesWhileTheFirstHoldsTheLock) {
 TEST(Sweep, AStaleLockOfADeadProcessIsTakenOverAndReleased) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Arrange: the lock of a process that has exited (a shell that printed its pid and ended).
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-stale";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-stale";
   fs::remove_all(dir);
   const auto yaml = write_case(dir, "s.h5");
   std::system(("bash -c 'echo $$' > " + (dir / "pid.txt").string()).c_str());
@@ -316,7 +317,7 @@ TEST(SweepFile, RoundsAreJournalledAndFoldedSoTheBytesWrittenStayLinear) {
   // Arrange: 64 rounds of 4 cases. Rewriting the file whole each round (the old scheme)
   // writes about 32 times the final size; folding when the journal is as large as the file
   // writes at most about 3 times (the file doubles between folds, plus each journal file once).
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweepfile-linear";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweepfile-linear";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "s.h5").string();
@@ -354,7 +355,7 @@ TEST(SweepFile, RoundsAreJournalledAndFoldedSoTheBytesWrittenStayLinear) {
 TEST(SweepFile, AJournalRoundAlreadyFoldedIsNeverReadAgain) {
   // Arrange: two rounds folded; then round 1's file put back, holding other numbers, as a
   // kill between the fold and the journal's removal would leave it.
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweepfile-folded";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweepfile-folded";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "s.h5").string();
@@ -382,7 +383,7 @@ TEST(Sweep, AChangedGridIsRecomputedAndTheUnchangedCasesReused) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Arrange: a sweep at alpha 0 and 3, then the same file asked for alpha 0 and 5: the
   // case names are the same (case_00001 ... in grid order), half of their inputs are not.
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-regrid";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-regrid";
   fs::remove_all(dir);
   const auto yaml = write_small_case(dir / "rerun", "[0, 3]");
   ASSERT_EQ(run("sweep " + yaml.string(), dir / "first.txt"), 0) << read_text(dir / "first.txt");
@@ -411,7 +412,7 @@ TEST(Sweep, AChangedGeometryFileOfTheSameNameIsDetectedAndRecomputed) {
   if (!std::getenv("FLEXSTAB_EXE")) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
   // Arrange: a sweep, then the .avl file edited in place (Sref 122.4 -> 130.0 m^2), the case
   // file untouched.
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-geometry";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-geometry";
   fs::remove_all(dir);
   const auto yaml = write_small_case(dir, "[2]");
   ASSERT_EQ(run("sweep " + yaml.string(), dir / "first.txt"), 0) << read_text(dir / "first.txt");
@@ -442,7 +443,7 @@ TEST(Sweep, RefusingChangedInputsExitsTwoAndLeavesTheFileAlone) {
   // Arrange: a sweep at alpha 0 and 3, then asked for alpha 0 only, with --changed refuse.
   // The names shift with the grid (alpha varies fastest): case_00001 keeps its inputs,
   // case_00002..4 now name other conditions, case_00005..8 are gone.
-  const fs::path dir = fs::temp_directory_path() / "flexstab-sweep-refuse";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-sweep-refuse";
   fs::remove_all(dir);
   const auto yaml = write_small_case(dir, "[0, 3]");
   ASSERT_EQ(run("sweep " + yaml.string(), dir / "first.txt"), 0) << read_text(dir / "first.txt");

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/config/case_input.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "flexstab/core/error.hpp"
@@ -192,7 +193,7 @@ TEST(CasePipeline, ResidualElasticDynamicsComeWithTheCondition) {
 TEST(CasePipeline, ResidualElasticModeThatDoesNotExistOrEmptyBandIsAnInputError) {
   // The shipped case with its `dynamics:` line replaced (a copy beside its geometry).
   const fs::path src = fs::path(FLEXSTAB_SOURCE_DIR) / "examples/transport";
-  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-dynamics";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-pipeline-dynamics";
   fs::create_directories(dir);
   fs::copy_file(src / "transport.avl", dir / "transport.avl", fs::copy_options::overwrite_existing);
   std::ifstream in(src / "flexible.yaml");
@@ -227,7 +228,7 @@ TEST(CasePipeline, ResidualElasticModeThatDoesNotExistOrEmptyBandIsAnInputError)
 // reference's dimensional uses, q S, mu = 2 m / (rho S c), q c/2V and the dynamics, take
 // the geometry's length unit: the fix of a trim that used ft^2 with Pa).
 TEST(CasePipeline, SameAirplaneInFeetAndSlugsTrimsAndFliesAsInSi) {
-  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-units";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-pipeline-units";
   fs::create_directories(dir);
   auto write = [&](bool feet) {
     const double L = feet ? 0.3048 : 1.0, M = feet ? 14.593902937206364 : 1.0;
@@ -274,7 +275,7 @@ TEST(CasePipeline, SameAirplaneInFeetAndSlugsTrimsAndFliesAsInSi) {
 // CoefficientModel::moved), to 1e-10. Transfer check (moments about P = about the c.g. +
 // (r_cg - r_P) x F): Cm_alpha moves by about -(x_cg - x_P)/c CL_alpha (small alpha, 2%).
 TEST(CasePipeline, DerivativesAboutAGivenMomentReferenceAreTheAirplanesAboutThatPoint) {
-  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-moments";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-pipeline-moments";
   fs::create_directories(dir);
   const std::string geometry = R"(geometry:
   sref: 10
@@ -331,7 +332,7 @@ conditions:
 // static-elastic airplane: every free-free and fixed-free derivative to 1e-9 of the
 // largest (tests/support/nastran_decks.hpp's stick airplane).
 TEST(CasePipeline, AHalfNastranModelFliesAsTheFullOne) {
-  const fs::path dir = fs::temp_directory_path() / "flexstab-pipeline-half";
+  const fs::path dir = flexstab::support::scratch_dir() / "flexstab-pipeline-half";
   fs::create_directories(dir);
   std::ofstream(dir / "half.bdf") << support::stick_airplane_deck(true);
   std::ofstream(dir / "full.bdf") << support::stick_airplane_deck(false);

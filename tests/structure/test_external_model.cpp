@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <string>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/core/units.hpp"
 #include "flexstab/io/hdf5_file.hpp"
@@ -43,7 +44,7 @@ BeamModel internal_beam() {
 }
 AssembledModel internal_model() { return assemble(internal_beam()); }
 
-std::string tmp(const std::string& name) { return testing::TempDir() + "esic_" + name; }
+std::string tmp(const std::string& name) { return (flexstab::support::scratch_dir() / ("esic_" + name)).string(); }
 
 void write_csv(const std::string& path, const Eigen::MatrixXd& A, const std::string& header = "") {
   std::ofstream f(path);

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/scratch.hpp"
 #include "flexstab/core/error.hpp"
 #include "flexstab/structure/op4_reader.hpp"
 
@@ -24,7 +25,7 @@ using namespace flexstab::structure;
 namespace {
 std::string data(const std::string& f) { return std::string(FLEXSTAB_SOURCE_DIR) + "/tests/data/structure/" + f; }
 std::string temp_file(const std::string& name, const std::string& text) {
-  const std::string p = testing::TempDir() + name;
+  const std::string p = (flexstab::support::scratch_dir() / name).string();
   std::ofstream(p) << text;
   return p;
 }

@@ -1,5 +1,6 @@
 #include "flexstab/config/nastran_geometry.hpp"
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -74,7 +75,9 @@ AvlGeometry nastran_geometry(const structure::BulkAero& aero, const std::string&
     const std::vector<double> span = aero.span_divisions(c, source), chord = aero.chord_divisions(c, source);
     s.nchord = static_cast<int>(chord.size()) - 1;
     if (c.nchord == 0) s.chord_nodes = chord;  // an LCHORD list; NCHORD equal boxes are cspace 0
-    s.yduplicate = half;
+    // A panel in the plane of symmetry (a fin) is its own image: the whole of it, no mirror.
+    const bool in_plane = std::abs(c.p1.y()) <= 1e-9 * (1.0 + c.p1.norm()) && std::abs(c.p4.y()) <= 1e-9 * (1.0 + c.p4.norm());
+    s.yduplicate = half && !in_plane;
     s.ydup = 0.0;
     s.component = c.igid;  // one interference group: one lifting body (strip junction checks)
     // Sections at the panel's ends and at every control's span ends (division nodes).

@@ -4,7 +4,8 @@
 // (NSPAN x NCHORD equal boxes, or the AEFACT lists LSPAN and LCHORD), so flexstab's panels
 // are NASTRAN's boxes; the references come from AEROS. QRG "Bulk Data Entries": CAERO1,
 // AEFACT, AEROS. With AEROS SYMXZ = 1 (a half model of the right side) every panel gets its
-// YDUPLICATE image in y = 0, REFS is taken as the half model's area (the whole airplane's
+// YDUPLICATE image in y = 0 (a panel lying in the plane, a fin, is its own image and is taken
+// whole), REFS is taken as the half model's area (the whole airplane's
 // S = 2 REFS) and REFB as the full span, as the half-span examples of the MSC Nastran
 // Aeroelastic Analysis User's Guide give them.
 #pragma once
