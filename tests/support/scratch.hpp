@@ -10,7 +10,7 @@ namespace flexstab::support {
 
 inline std::filesystem::path scratch_dir() {
   const char* s = std::getenv("FLEXSTAB_TEST_SCRATCH");
-  const std::filesystem::path p = s && *s ? std::filesystem::path(s) : flexstab::support::scratch_dir();
+  const std::filesystem::path p = s && *s ? std::filesystem::path(s) : std::filesystem::temp_directory_path();
   std::filesystem::create_directories(p);
   return p;
 }

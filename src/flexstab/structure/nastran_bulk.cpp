@@ -304,6 +304,26 @@ void refuse_extra_fields(const Card& c) {
              "'" + c.text(k) + "'");
 }
 
+// The ids of a SET1 or AELIST after its SID (fields 1 ...): integers, "A THRU B" ranges
+// expanded (QRG SET1, AELIST); `letter` names the fields (G1, E2 ...) in messages.
+std::vector<int> id_list(const Card& c, const std::string& letter, const std::string& what) {
+  std::vector<int> ids;
+  for (int k = 1; k < c.size(); ++k) {
+    if (c.blank(k)) continue;
+    if (c.text(k) == "THRU") {
+      if (ids.empty() || k + 1 >= c.size()) c.fail(k, "THRU", letter + "i THRU " + letter + "j", "a dangling THRU");
+      const int to = c.integer(k + 1, letter + " (after THRU)");
+      if (to < ids.back()) c.fail(k + 1, letter + " (after THRU)", ">= " + std::to_string(ids.back()), std::to_string(to));
+      for (int x = ids.back() + 1; x <= to; ++x) ids.push_back(x);
+      ++k;
+      continue;
+    }
+    ids.push_back(c.integer(k, letter + std::to_string(ids.size() + 1)));
+  }
+  if (ids.empty()) c.fail(1, letter + "1", "at least one " + what, "none");
+  return ids;
+}
+
 void read_card(Deck& d, const Card& c) {
   const std::string& n = c.name();
   if (n == "GRID") {
@@ -592,39 +612,13 @@ void read_card(Deck& d, const Card& c) {
   } else if (n == "SET1") {
     const int sid = c.integer(0, "SID");
     if (d.aero.set1.count(sid)) c.fail(0, "SID", "a unique SET1 id", std::to_string(sid) + " twice");
-    std::vector<int> g;
-    for (int k = 1; k < c.size(); ++k) {
-      if (c.blank(k)) continue;
-      if (c.text(k) == "THRU") {
-        if (g.empty() || k + 1 >= c.size()) c.fail(k, "THRU", "Gi THRU Gj", "a dangling THRU");
-        const int to = c.integer(k + 1, "G (after THRU)");
-        if (to < g.back()) c.fail(k + 1, "G (after THRU)", ">= " + std::to_string(g.back()), std::to_string(to));
-        for (int x = g.back() + 1; x <= to; ++x) g.push_back(x);
-        ++k;
-        continue;
-      }
-      g.push_back(c.integer(k, "G" + std::to_string(g.size() + 1)));
-    }
-    if (g.empty()) c.fail(1, "G1", "at least one grid", "none");
+    const std::vector<int> g = id_list(c, "G", "grid");
     d.aero.set1[sid] = g;
     d.aero.set1_line[sid] = c.line();
   } else if (n == "AELIST") {
     const int sid = c.integer(0, "SID");
     if (d.aero.aelist.count(sid)) c.fail(0, "SID", "a unique AELIST id", std::to_string(sid) + " twice");
-    std::vector<int> e;
-    for (int k = 1; k < c.size(); ++k) {
-      if (c.blank(k)) continue;
-      if (c.text(k) == "THRU") {
-        if (e.empty() || k + 1 >= c.size()) c.fail(k, "THRU", "Ei THRU Ej", "a dangling THRU");
-        const int to = c.integer(k + 1, "E (after THRU)");
-        if (to < e.back()) c.fail(k + 1, "E (after THRU)", ">= " + std::to_string(e.back()), std::to_string(to));
-        for (int x = e.back() + 1; x <= to; ++x) e.push_back(x);
-        ++k;
-        continue;
-      }
-      e.push_back(c.integer(k, "E" + std::to_string(e.size() + 1)));
-    }
-    if (e.empty()) c.fail(1, "E1", "at least one aerodynamic box", "none");
+    const std::vector<int> e = id_list(c, "E", "aerodynamic box");
     d.aero.aelist[sid] = e;
     d.aero.aelist_line[sid] = c.line();
   } else if (n == "AESURF") {
