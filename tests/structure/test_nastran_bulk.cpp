@@ -478,3 +478,17 @@ TEST(NastranBulk, BlankCbarFieldsTakeTheBarorDefaults) {
     EXPECT_NE(std::string(e.what()).find("BAROR"), std::string::npos) << e.what();
   }
 }
+
+// A THRU range of more than a million ids (SPC1, RBE2, SET1, AELIST) is refused before it
+// is expanded: "1 THRU 2147483647" would otherwise allocate for ever (or overflow the loop).
+TEST(NastranBulk, AnAbsurdThruRangeIsRefusedBeforeItIsExpanded) {
+  for (const std::string card : {"SPC1,1,123456,1,THRU,2000000000\n", "RBE2,100,1,123456,2,THRU,2147483647\n",
+                                 "SET1,7,1,THRU,2147483647\n", "AELIST,7,1001,THRU,2000000000\n"}) {
+    try {
+      parse_nastran_bulk(cantilever_deck("0.,0.,1.", 4, card), "thru");
+      FAIL() << card;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a THRU range of at most 1000000 ids"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -304,6 +304,15 @@ void refuse_extra_fields(const Card& c) {
              "'" + c.text(k) + "'");
 }
 
+// A THRU range expands id by id: more than a million ids in one range is no deck's (and an
+// end near INT_MAX would overflow the loop), so it is refused before anything is allocated.
+constexpr long long kMaxThruIds = 1000000;
+void check_thru(const Card& c, int k, const std::string& field, long long from, long long to) {
+  if (to - from > kMaxThruIds)
+    c.fail(k, field, "a THRU range of at most " + std::to_string(kMaxThruIds) + " ids",
+           std::to_string(from) + " THRU " + std::to_string(to));
+}
+
 // The ids of a SET1 or AELIST after its SID (fields 1 ...): integers, "A THRU B" ranges
 // expanded (QRG SET1, AELIST); `letter` names the fields (G1, E2 ...) in messages.
 std::vector<int> id_list(const Card& c, const std::string& letter, const std::string& what) {
@@ -314,6 +323,7 @@ std::vector<int> id_list(const Card& c, const std::string& letter, const std::st
       if (ids.empty() || k + 1 >= c.size()) c.fail(k, "THRU", letter + "i THRU " + letter + "j", "a dangling THRU");
       const int to = c.integer(k + 1, letter + " (after THRU)");
       if (to < ids.back()) c.fail(k + 1, letter + " (after THRU)", ">= " + std::to_string(ids.back()), std::to_string(to));
+      check_thru(c, k + 1, letter + " (after THRU)", ids.back(), to);
       for (int x = ids.back() + 1; x <= to; ++x) ids.push_back(x);
       ++k;
       continue;
@@ -524,6 +534,7 @@ void read_card(Deck& d, const Card& c) {
       if (c.text(k) == "THRU") {
         if (r.dependent.empty() || k + 1 >= c.size()) c.fail(k, "THRU", "GMi THRU GMj", "a dangling THRU");
         const int to = c.integer(k + 1, "GM (after THRU)");
+        check_thru(c, k + 1, "GM (after THRU)", r.dependent.back(), to);
         for (int g = r.dependent.back() + 1; g <= to; ++g) r.dependent.push_back(g);
         ++k;
         continue;
@@ -540,6 +551,7 @@ void read_card(Deck& d, const Card& c) {
     if (c.text(3) == "THRU") {
       const int a = c.integer(2, "G1"), b = c.integer(4, "G2");
       if (b < a) c.fail(4, "G2", ">= G1", std::to_string(b));
+      check_thru(c, 4, "G2", a, b);
       // QRG SPC1: grids inside a THRU range need not all exist; absent ones are dropped
       // when the model is built.
       for (int g = a; g <= b; ++g) {
@@ -563,8 +575,10 @@ void read_card(Deck& d, const Card& c) {
     if (a.cp != 0) c.fail(2, "CP", "0 or blank (points in basic coordinates)", std::to_string(a.cp));
     a.nspan = c.integer(3, "NSPAN", 0), a.nchord = c.integer(4, "NCHORD", 0);
     a.lspan = c.integer(5, "LSPAN", 0), a.lchord = c.integer(6, "LCHORD", 0);
-    if (a.nspan < 0) c.fail(3, "NSPAN", ">= 0", std::to_string(a.nspan));
-    if (a.nchord < 0) c.fail(4, "NCHORD", ">= 0", std::to_string(a.nchord));
+    // At most 10000 boxes each way (a DLM/VLM panel of more is no deck's; the memory
+    // estimate of the panels comes later, this keeps the reader itself bounded).
+    if (a.nspan < 0 || a.nspan > 10000) c.fail(3, "NSPAN", "0 .. 10000", std::to_string(a.nspan));
+    if (a.nchord < 0 || a.nchord > 10000) c.fail(4, "NCHORD", "0 .. 10000", std::to_string(a.nchord));
     // QRG CAERO1: NSPAN (NCHORD) 0 means "the AEFACT list LSPAN (LCHORD)".
     if (a.nspan == 0 && a.lspan == 0) c.fail(3, "NSPAN, LSPAN", "NSPAN > 0 or an AEFACT id LSPAN", "neither");
     if (a.nchord == 0 && a.lchord == 0) c.fail(4, "NCHORD, LCHORD", "NCHORD > 0 or an AEFACT id LCHORD", "neither");
@@ -946,26 +960,29 @@ bool is_aero_card(const std::string& n) {
 // Cross-references of the aerodynamic cards: each CAERO1's PAERO1 and AEFACT lists, box ids
 // unique across panels, each SPLINE1's CAERO1, boxes and SET1.
 void check_aero(const BulkAero& a, const std::string& src) {
-  std::map<int, int> box_owner;  // first box -> CAERO1
+  std::map<int, long long> boxes;  // CAERO1 -> its box count
   for (const auto& [eid, c] : a.caero1) {
     if (!a.paero1.count(c.pid))
       throw InputError(src, c.line, "CAERO1 " + std::to_string(eid) + " PID", "a PAERO1 with that id", "none");
-    const int n = static_cast<int>((a.span_divisions(c, src).size() - 1) * (a.chord_divisions(c, src).size() - 1));
-    for (const auto& [e2, c2] : a.caero1) {
-      if (e2 == eid) continue;
-      const int n2 = static_cast<int>((a.span_divisions(c2, src).size() - 1) * (a.chord_divisions(c2, src).size() - 1));
-      if (eid < e2 + n2 && e2 < eid + n)
-        throw InputError(src, c.line, "CAERO1 " + std::to_string(eid) + " EID",
-                         "box ids EID .. EID + " + std::to_string(n - 1) + " used by no other CAERO1",
-                         "they overlap CAERO1 " + std::to_string(e2) + "'s");
-    }
+    boxes[eid] = static_cast<long long>(a.span_divisions(c, src).size() - 1) *
+                 static_cast<long long>(a.chord_divisions(c, src).size() - 1);
+  }
+  // Ids in order: each panel's boxes must end before the next panel's EID.
+  for (auto it = a.caero1.begin(); it != a.caero1.end(); ++it) {
+    const auto next = std::next(it);
+    if (next == a.caero1.end()) break;
+    const long long n = boxes[it->first];
+    if (static_cast<long long>(it->first) + n > next->first)
+      throw InputError(src, it->second.line, "CAERO1 " + std::to_string(it->first) + " EID",
+                       "box ids EID .. EID + " + std::to_string(n - 1) + " used by no other CAERO1",
+                       "they overlap CAERO1 " + std::to_string(next->first) + "'s");
   }
   for (const auto& sp : a.spline1) {
     const std::string who = "SPLINE1 " + std::to_string(sp.eid);
     const auto it = a.caero1.find(sp.caero);
     if (it == a.caero1.end()) throw InputError(src, sp.line, who + " CAERO", "a CAERO1 id", std::to_string(sp.caero));
     const BulkCaero1& c = it->second;
-    const int n = static_cast<int>((a.span_divisions(c, src).size() - 1) * (a.chord_divisions(c, src).size() - 1));
+    const long long n = boxes[c.eid];
     if (sp.box1 < c.eid || sp.box2 > c.eid + n - 1)
       throw InputError(src, sp.line, who + " BOX1 BOX2",
                        "boxes of CAERO1 " + std::to_string(c.eid) + " (" + std::to_string(c.eid) + " .. " +
