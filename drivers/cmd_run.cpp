@@ -47,7 +47,12 @@ void add_run_command(CLI::App& app, Action& action) {
       std::vector<io::ConditionResult> results;
       nlohmann::json summary = nlohmann::json::array();
       std::string report;
+      std::size_t done = 0;
       for (const auto& ci : c.conditions) {
+        // Progress, flushed line by line: a batch job's log shows where the run is (its
+        // stdout is a file, fully buffered otherwise until exit).
+        std::cout << "flexstab: condition " << ci.name << " (" << done + 1 << " of " << c.conditions.size()
+                  << ", Mach " << ci.mach << ") started" << std::endl;
         pipeline::ConditionAnalysis ca = analysis.analyse(ci);
         const auto& aero = *analysis.mach_stage(ci.mach).rigid;
         io::ConditionResult r;
@@ -98,7 +103,8 @@ void add_run_command(CLI::App& app, Action& action) {
         }
         summary.push_back(j);
         results.push_back(std::move(r));
-        std::cout << "flexstab: condition " << ci.name << " done (Mach " << ci.mach << ")\n";
+        std::cout << "flexstab: condition " << ci.name << " done (Mach " << ci.mach << ")" << std::endl;
+        ++done;
       }
       const auto dir = std::filesystem::path(c.output_directory);
       io::make_directories(dir.string());

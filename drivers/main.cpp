@@ -35,7 +35,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (and the help or the version, which exit 0); a mistake on
+    // the command line is an input error like any other: exit 2, not CLI11's own codes.
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
   }
   try {
     return action ? action() : 0;

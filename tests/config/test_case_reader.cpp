@@ -140,6 +140,23 @@ TEST(CommandLine, BadInputExitsNonZeroWithOneMessage) {
   EXPECT_NE(text.find("1.005"), std::string::npos) << text;
 }
 
+// A mistake on the command line is an input error (docs/architecture.md's table): exit 2
+// with CLI11's message, not CLI11's own codes (104, 106, ...); --help and --version exit 0.
+TEST(CommandLine, ACommandLineMistakeExitsTwo) {
+  const std::string exe = std::getenv("FLEXSTAB_EXE") ? std::getenv("FLEXSTAB_EXE") : "";
+  if (exe.empty()) GTEST_SKIP() << "FLEXSTAB_EXE not set (run through ctest)";
+  const std::string out = (flexstab::support::scratch_dir() / "flexstab-cli-parse.txt").string();
+  auto status = [&](const std::string& args) {
+    return WEXITSTATUS(std::system((exe + " " + args + " > " + out + " 2>&1").c_str()));
+  };
+  EXPECT_EQ(status("run"), 2);                      // the case file missing
+  EXPECT_EQ(status("aero x.avl --no-such-flag"), 2);  // an unknown option
+  EXPECT_EQ(status("frobnicate"), 2);               // an unknown subcommand
+  EXPECT_EQ(status("aero x.avl --mach fast"), 2);   // a number that is not
+  EXPECT_EQ(status("--version"), 0);
+  EXPECT_EQ(status("run --help"), 0);
+}
+
 TEST(CaseReader, AirDataResolvesMachAndDynamicPressure) {
   // 1976 standard atmosphere at 10 km: rho = 0.413510 kg/m^3, a = 299.532 m/s
   // (NOAA-S/T 76-1562, Table I). TAS 200 m/s gives M = 0.66771; EAS 128.61 m/s is the

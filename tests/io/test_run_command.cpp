@@ -59,6 +59,15 @@ TEST(RunCommand, WritesResultsMatchingTheLibrary) {
                               (dir / "out.txt").string() + " 2>&1").c_str());
   ASSERT_EQ(WEXITSTATUS(rc), 0);
   ASSERT_TRUE(fs::exists(dir / "results.h5"));
+  // Progress line by line, in order (a batch log shows where the run is).
+  {
+    std::ifstream log(dir / "out.txt");
+    const std::string text((std::istreambuf_iterator<char>(log)), {});
+    const auto started = text.find("flexstab: condition sup (2 of 2, Mach 1.8) started");
+    const auto first_done = text.find("flexstab: condition sub done (Mach 0.5)");
+    EXPECT_NE(started, std::string::npos) << text;
+    EXPECT_LT(first_done, started) << text;
+  }
   ASSERT_TRUE(fs::exists(dir / "report.txt"));
 
   // The library's own numbers for each condition: the geometry paneled for its Mach number.
