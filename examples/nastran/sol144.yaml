@@ -2,13 +2,15 @@
 # inch-lbf-s with WTMASS, its CAERO1 panels, SPLINE1 splines and elevator AESURF. AEROS
 # SYMXZ = 1 makes flexstab build the whole airplane (both halves, the symmetric and
 # antisymmetric solutions split again by the aerodynamics). The conditions are written here
-# (TRIM cards are not read yet): trimmed cruise and a 2.5 g pull-up, rigid and elastic.
+# (TRIM cards are not read yet): trimmed cruise and a 2.5 g pull-up, rigid and elastic,
+# with the residual-elastic dynamics (four elastic modes retained).
 title: Light twin from its SOL 144 deck
 units: in-lbf
 geometry: {nastran: light_twin.bdf}
 structure:
   nastran: light_twin.bdf
   modes: 8
+  dynamics: {modes: 4, damping: 0.02}   # residual-elastic roots: 4 elastic modes, 2% damped
 output:
   directory: results-sol144
 conditions:

@@ -219,8 +219,12 @@ TEST(RunCommand, TheShippedSol144DeckRunsAsItIs) {
     EXPECT_EQ(c["trim"], "option 1");
     EXPECT_LT(std::abs(c["trim_result"]["moment_residual"].get<double>()), 1e-10);
   }
-  // Every surface carried (the fin, in the plane of symmetry, once), and no NaN.
+  // Every surface carried (the fin, in the plane of symmetry, once), the residual-elastic
+  // dynamics with its four modes, no warning about the panels' junctions (IGID is not a
+  // component), and no NaN.
   EXPECT_EQ(file["conditions"][0]["sdss"]["elastic"]["surfaces_carried_by"].size(), 5u);
+  EXPECT_EQ(file["conditions"][0]["sdss"]["residual_elastic"]["retained_modes"].size(), 4u);
+  EXPECT_EQ(r.output.find("junction"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("nan"), std::string::npos);
 }
 

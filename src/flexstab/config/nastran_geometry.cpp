@@ -79,7 +79,10 @@ AvlGeometry nastran_geometry(const structure::BulkAero& aero, const std::string&
     const bool in_plane = std::abs(c.p1.y()) <= 1e-9 * (1.0 + c.p1.norm()) && std::abs(c.p4.y()) <= 1e-9 * (1.0 + c.p4.norm());
     s.yduplicate = half && !in_plane;
     s.ydup = 0.0;
-    s.component = c.igid;  // one interference group: one lifting body (strip junction checks)
+    // IGID (the interference group) is not AVL's COMPONENT (surfaces joined into one body,
+    // checked at their junctions): every flexstab panel interferes with every other, so
+    // each CAERO1 is a component of its own (0).
+    s.component = 0;
     // Sections at the panel's ends and at every control's span ends (division nodes).
     std::set<double> cuts = {0.0, 1.0};
     for (const auto& sp : spans[eid]) cuts.insert(sp.s0), cuts.insert(sp.s1);
