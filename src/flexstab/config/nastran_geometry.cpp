@@ -76,8 +76,7 @@ AvlGeometry nastran_geometry(const structure::BulkAero& aero, const std::string&
     s.nchord = static_cast<int>(chord.size()) - 1;
     if (c.nchord == 0) s.chord_nodes = chord;  // an LCHORD list; NCHORD equal boxes are cspace 0
     // A panel in the plane of symmetry (a fin) is its own image: the whole of it, no mirror.
-    const bool in_plane = std::abs(c.p1.y()) <= 1e-9 * (1.0 + c.p1.norm()) && std::abs(c.p4.y()) <= 1e-9 * (1.0 + c.p4.norm());
-    s.yduplicate = half && !in_plane;
+    s.yduplicate = half && !c.in_plane();
     s.ydup = 0.0;
     // IGID (the interference group) is not AVL's COMPONENT (surfaces joined into one body,
     // checked at their junctions): every flexstab panel interferes with every other, so

@@ -384,9 +384,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
       }
       out.loading.plates.push_back(p);
       // A panel in the plane of symmetry (a fin) is its own image: nothing more to carry.
-      const bool in_plane =
-          std::abs(c.p1.y()) <= 1e-9 * (1.0 + c.p1.norm()) && std::abs(c.p4.y()) <= 1e-9 * (1.0 + c.p4.norm());
-      if (!in_plane) add_image(p);
+      if (!c.in_plane()) add_image(p);
     }
   }
   // A rigid attachment's grid: a grid tied to a node rides on that node (same kinematics).

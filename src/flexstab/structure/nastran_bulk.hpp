@@ -18,6 +18,7 @@
 // e3 = z; PBAR I1 (about z: bending in plane 1, deflection along y) gives
 // BeamProperties::EI2 = E I1 and I2 (about y, deflection along z) gives EI1 = E I2.
 #pragma once
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -56,6 +57,11 @@ struct BulkCaero1 {
   Vec3 p1 = Vec3::Zero(), p4 = Vec3::Zero();  ///< leading-edge points, basic (CP 0)
   double x12 = 0, x43 = 0;                    ///< streamwise chords at 1 and 4
   int line = 0;
+  /// Both leading-edge points on y = 0: a panel in the plane of symmetry (a fin), its own
+  /// image in a half model.
+  bool in_plane() const {
+    return std::abs(p1.y()) <= 1e-9 * (1.0 + p1.norm()) && std::abs(p4.y()) <= 1e-9 * (1.0 + p4.norm());
+  }
 };
 
 struct BulkSpline1 {
