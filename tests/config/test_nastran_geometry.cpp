@@ -127,6 +127,12 @@ AEROS,,,1.2,16.0,9.6,0
   EXPECT_NEAR(ps.xa[1], 3.0 + 0.1 * 1.2, 1e-14);
   EXPECT_NEAR(ps.xa[2], 3.0 + 0.5 * 1.2, 1e-14);
   EXPECT_NEAR(ps.yb[0], 0.3 * 8.0, 1e-14);  // strip 0's outer edge at 30% of the span
+  // Refined and coarsened like every paneling (refine 2: each interval halved; 0.5: every
+  // other node), so an error estimate's coarser levels are coarser here too.
+  geometry::PanelingOptions fine, coarse;
+  fine.refine = 2.0, coarse.refine = 0.5;
+  EXPECT_EQ(geometry::build_panels(c.geometry, fine).size(), 48u);   // 8 strips x 6
+  EXPECT_EQ(geometry::build_panels(c.geometry, coarse).size(), 4u);  // 2 strips x 2
   // A list that does not end at 1 is refused, naming its AEFACT.
   std::ofstream(dir() / "bad_list.bdf") << R"(PAERO1,1
 CAERO1,1001,1,,0,4,10,,1

@@ -27,9 +27,18 @@ Vec vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 /// Spanwise node fractions for each section interval of a surface. With a surface-wide
 /// Nspan the nodes are spread over the whole arc length with the surface spacing and each
 /// interior section grabs its nearest node (as AVL does); per-section Nspan wins.
-/// Explicit division fractions with each interval split into max(1, round(refine)) equal
-/// parts (the refinement of a NASTRAN LSPAN/LCHORD list).
+/// Explicit division fractions (a NASTRAN LSPAN/LCHORD list) refined: refine >= 1 splits
+/// each interval into round(refine) equal parts; refine < 1 keeps every round(1/refine)-th
+/// node (and the last), so that the coarser panelings of an error estimate or a convergence
+/// study are coarser here too.
 std::vector<double> refined_nodes(const std::vector<double>& d, double refine) {
+  if (refine < 1.0) {
+    const std::size_t m = static_cast<std::size_t>(std::max(1L, std::lround(1.0 / refine)));
+    std::vector<double> out;
+    for (std::size_t i = 0; i + 1 < d.size(); i += m) out.push_back(d[i]);
+    out.push_back(1.0);
+    return out;
+  }
   const int k = std::max(1, static_cast<int>(std::lround(refine)));
   std::vector<double> out{d.front()};
   for (std::size_t i = 1; i < d.size(); ++i)
