@@ -2,8 +2,9 @@
 # inch-lbf-s with WTMASS, its CAERO1 panels, SPLINE1 splines and elevator AESURF. AEROS
 # SYMXZ = 1 makes flexstab build the whole airplane (both halves, the symmetric and
 # antisymmetric solutions split again by the aerodynamics). The conditions are written here
-# (TRIM cards are not read yet): trimmed cruise and a 2.5 g pull-up, rigid and elastic,
-# with the residual-elastic dynamics (four elastic modes retained).
+# with their altitude (a TRIM gives Mach and q only): trimmed cruise and a 2.5 g pull-up,
+# rigid and elastic, with the residual-elastic dynamics (four elastic modes retained); and
+# the deck's own TRIM 1 as it is (static: no airspeed, so no dynamics).
 title: Light twin from its SOL 144 deck
 units: in-lbf
 geometry: {nastran: light_twin.bdf}
@@ -22,3 +23,4 @@ conditions:
     mach: 0.45
     altitude: 118110
     trim: {pitch_control: ELEV, load_factor: 2.5}
+  - nastran_trim: 1

@@ -86,7 +86,7 @@ std::string expect_input_error(const std::string& name, const std::string& geome
 
 TEST(NastranGeometry, Caero1PanelsAreTheAvlFilesPanelsAndGiveItsDerivatives) {
   // Arrange
-  std::ofstream(dir() / "aero.bdf") << "BEGIN BULK\n" << kAero << "TRIM,1,0.3,1000.,ANGLEA,0.05\nENDDATA\n";
+  std::ofstream(dir() / "aero.bdf") << "BEGIN BULK\n" << kAero << "MKAERO1,0.3\n,0.001\nENDDATA\n";
   std::ofstream(dir() / "same.avl") << kAvl;
   const std::string cond = "conditions:\n  - {name: c, mach: 0.3, alpha: 3.0, altitude: 1000}\n";
   const auto deck = write_case("deck.yaml", "{nastran: aero.bdf}", cond);
@@ -104,7 +104,7 @@ TEST(NastranGeometry, Caero1PanelsAreTheAvlFilesPanelsAndGiveItsDerivatives) {
   EXPECT_NEAR(ra.columns[0].stability.coefficients.CL, rb.columns[0].stability.coefficients.CL, 1e-12);
   // What the reader leaves out is said once.
   ASSERT_EQ(deck.geometry.warnings.size(), 1u);
-  EXPECT_NE(deck.geometry.warnings[0].find("aerodynamic cards not read (ignored): TRIM (1)"), std::string::npos)
+  EXPECT_NE(deck.geometry.warnings[0].find("aerodynamic cards not read (ignored): MKAERO1 (1)"), std::string::npos)
       << deck.geometry.warnings[0];
 }
 
@@ -280,4 +280,102 @@ TEST(NastranGeometry, BadCrossReferencesAreOneClearErrorEach) {
   std::ofstream(dir() / "no_aeros.bdf") << "PAERO1,1\nCAERO1,1001,1,,8,4,,,1\n,3.0,0.0,0.0,1.2,3.5,8.0,0.2,1.2\n";
   m = expect_input_error("no_aeros.yaml", "{nastran: no_aeros.bdf}", cond);
   EXPECT_NE(m.find("AEROS"), std::string::npos) << m;
+}
+
+namespace {
+// The stick airplane with the wing (SPLINE1) and a tail riding on the aft fuselage grid,
+// an elevator on the tail, the trim variables (AESTAT), SUPORT 35 on the c.g. grid and
+// the moment reference frame RCSID 100 at x = 1.5 with x forward and z down (as the MSC
+// examples write it); accelerations in g (AUNITS = 1/g, SI deck).
+std::string trim_deck(const std::string& trims, const std::string& rcsid = "100") {
+  std::string d = sol144_deck(kSpline);
+  const std::string aeros = "AEROS,,,1.2,16.0,9.6,1";
+  d.replace(d.find(aeros), aeros.size(), "AEROS,," + rcsid + ",1.2,16.0,9.6,1");
+  return d + R"(CAERO1,2001,1,,4,2,,,1
+,9.0,0.0,0.5,0.9,9.3,2.5,0.5,0.6
+CORD2R,10,,0.,0.,0.,0.,0.,1.
+,1.,0.,0.
+AESURF,2,ELEV,10,200
+AELIST,200,2004,2006,2008
+CORD2R,100,,1.5,0.,0.,1.5,0.,-1.
+,0.,0.,0.
+AESTAT,501,ANGLEA
+AESTAT,502,PITCH
+AESTAT,503,URDD3
+AESTAT,504,URDD5
+PARAM,AUNITS,0.10197162129779283
+SUPORT,3,35
+)" + trims;
+}
+}  // namespace
+
+// TRIM -> condition (config/nastran_trim.hpp): URDD3 in the RCSID frame, relative to free
+// fall, in g with AUNITS = 1/g. The sign rule is the one NX Nastran's own output shows
+// (pyNastran models/aero/aerobeam.f06: RCSID z down, URDD3 -6.0 "LOAD FACTOR" is the 6 g
+// pull-out with ANGLEA +0.0242 rad; models/bwb/bwb_saero_trim.f06: RCSID basic, URDD3 +2.5,
+// ANGLEA +0.105 rad): here z down and URDD3 = -2.0 is n = 2, to 1e-12.
+TEST(NastranTrim, TrimEntriesBecomeTrimmedConditions) {
+  // Arrange: a 2 g pull-up at Mach 0.3, q = 5000 Pa, PITCH 0.01 given; ELEV free.
+  std::ofstream(dir() / "trim.bdf") << trim_deck("TRIM,7,0.3,5000.,PITCH,0.01,URDD3,-2.0\n,URDD5,0.0\n");
+  // Act
+  const auto c = write_case("trim.yaml", "{nastran: trim.bdf}",
+                            "structure:\n  nastran: trim.bdf\n  attach: [{surface: CAERO1 2001, grid: 5}]\n"
+                            "conditions:\n  - {nastran_trim: 7}\n");
+  // Assert: the condition as mapped.
+  ASSERT_EQ(c.conditions.size(), 1u);
+  const config::ConditionInput& ci = c.conditions[0];
+  EXPECT_EQ(ci.name, "TRIM 7");
+  EXPECT_DOUBLE_EQ(ci.mach, 0.3);
+  EXPECT_DOUBLE_EQ(*ci.dynamic_pressure, 5000.0);
+  ASSERT_TRUE(ci.trim.has_value());
+  EXPECT_NEAR(ci.trim->load_factor, 2.0, 1e-12);
+  EXPECT_EQ(ci.trim->pitch_control, "ELEV");
+  EXPECT_DOUBLE_EQ(*ci.trim->qhat, 0.01);
+  // The moment reference is RCSID's origin.
+  EXPECT_DOUBLE_EQ(c.geometry.xyzref[0], 1.5);
+  // Act: the trim solved, rigid and elastic, with no airspeed (PITCH is given).
+  pipeline::CasePipeline p(c, nullptr);
+  const auto r = p.analyse(ci);
+  // Assert: lift = n W in every column, the moment trimmed, q-hat the TRIM's.
+  ASSERT_TRUE(r.header.mass.has_value());
+  const double W = *r.header.mass * 9.80665, S = c.geometry.sref;
+  for (const auto& col : r.columns) {
+    ASSERT_TRUE(col.trimmed) << col.name;
+    EXPECT_NEAR(col.trim->coefficients.CL * 5000.0 * S, 2.0 * W, 1e-8 * W) << col.name;
+    EXPECT_NEAR(col.trim->moment_residual, 0.0, 1e-9) << col.name;
+    EXPECT_DOUBLE_EQ(col.trim->condition.qhat, 0.01) << col.name;
+  }
+  // A basic RCSID (z up): URDD3 = +2.0 is the same 2 g (bwb_saero_trim.f06's sense).
+  std::ofstream(dir() / "trim_up.bdf") << trim_deck("TRIM,7,0.3,5000.,URDD3,2.0,URDD5,0.0\n,PITCH,0.0\n", "");
+  const auto cu = write_case("trim_up.yaml", "{nastran: trim_up.bdf}",
+                             "structure:\n  nastran: trim_up.bdf\n  attach: [{surface: CAERO1 2001, grid: 5}]\n"
+                             "conditions:\n  - {name: up, nastran_trim: 7}\n");
+  EXPECT_NEAR(cu.conditions.at(0).trim->load_factor, 2.0, 1e-12);
+  EXPECT_EQ(cu.conditions.at(0).name, "up");
+}
+
+TEST(NastranTrim, TrimsFlexstabCannotSolveAreOneClearErrorEach) {
+  auto error_of = [&](const std::string& name, const std::string& trims) {
+    std::ofstream(dir() / (name + ".bdf")) << trim_deck(trims);
+    return expect_input_error(name + ".yaml", "{nastran: " + name + ".bdf}",
+                              "structure:\n  nastran: " + name + ".bdf\n  attach: [{surface: CAERO1 2001, grid: 5}]\n"
+                              "conditions:\n  - {nastran_trim: 1}\n");
+  };
+  // More free variables than equations: PITCH left free beside ANGLEA and ELEV.
+  std::string m = error_of("too_free", "TRIM,1,0.3,5000.,URDD3,-1.0,URDD5,0.0\n");
+  EXPECT_NE(m.find("TRIM 1 trim variables: expected as many free trim variables as equations, 2 (the SUPORT degrees "
+                   "of freedom"), std::string::npos) << m;
+  EXPECT_NE(m.find("3 free: ANGLEA, PITCH, ELEV"), std::string::npos) << m;
+  // A label no AESTAT or AESURF defines.
+  m = error_of("unknown", "TRIM,1,0.3,5000.,URDD3,-1.0,URDD5,0.0\n,PITCH,0.0,RUDDER,0.0\n");
+  EXPECT_NE(m.find("TRIM 1 LABEL RUDDER: expected a trim variable of an AESTAT or AESURF entry"), std::string::npos) << m;
+  // ANGLEA fixed and the load factor left to find: not the trim flexstab solves.
+  m = error_of("alpha_fixed", "TRIM,1,0.3,5000.,ANGLEA,0.05,URDD5,0.0\n,PITCH,0.0\n");
+  EXPECT_NE(m.find("TRIM 1 free URDD3: expected ANGLEA and at most one control free"), std::string::npos) << m;
+  // A TRIM id the deck does not have.
+  m = error_of("no_trim", "TRIM,2,0.3,5000.,URDD3,-1.0,URDD5,0.0\n,PITCH,0.0\n");
+  EXPECT_NE(m.find("TRIM 1: expected a TRIM entry with that id (the deck has: 2)"), std::string::npos) << m;
+  // A pitch acceleration: not a steady trim.
+  m = error_of("accelerating", "TRIM,1,0.3,5000.,URDD3,-1.0,URDD5,0.5\n,PITCH,0.0\n");
+  EXPECT_NE(m.find("TRIM 1 URDD5: expected 0 (flexstab maps symmetric, steady TRIMs"), std::string::npos) << m;
 }

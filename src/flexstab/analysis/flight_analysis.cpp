@@ -110,12 +110,12 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
   r.name = name;
   FlightCondition fc = given;
   if (fc.delta.empty()) fc.delta.assign(model->control_count(), 0.0);
-  const bool can_trim = air && air->speed && mass && mass->mass > 0;
+  const bool can_trim = air && (air->speed || (request && request->qhat)) && mass && mass->mass > 0;
   TrimTarget target;
   if (can_trim) {
     target.weight = mass->mass * g;
     target.dynamic_pressure = air->dynamic_pressure;
-    target.speed = *air->speed;
+    target.speed = air->speed.value_or(0.0);
     target.g = g;
     if (request) {
       target.load_factor = request->load_factor;
@@ -126,6 +126,7 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
       target.yaw_control = request->yaw_control;
       target.bank = request->bank;
       target.yawing_moment = request->yawing_moment;
+      target.qhat = request->qhat;
     }
   }
   if (request && !can_trim)
@@ -168,7 +169,7 @@ ColumnResult analyse_column(const std::string& name, const ColumnInputs& in0, co
     r.statics.static_margin = -r.stability.derivatives.get("Cm", "alpha") / cla;
     r.statics.neutral_point = *r.stability.x_np;
   }
-  if (can_trim && mass->inertia && air->density) {
+  if (can_trim && mass->inertia && air->density && air->speed) {
     const auto& ref = m.reference();
     DynamicStabilityInput dyn;
     dyn.geometry = {ref.area(), ref.chord(), ref.span()};

@@ -41,6 +41,7 @@ struct TrimRequest {
   std::optional<std::size_t> roll_control, yaw_control;
   double bank = 0.0;           ///< rad
   double yawing_moment = 0.0;  ///< N m
+  std::optional<double> qhat;  ///< pitch rate q c/2V given (TrimTarget::qhat)
 };
 
 struct ColumnResult {

@@ -22,7 +22,9 @@ StaticStability static_stability(const CoefficientModel& m, const TrimTarget& t,
     out.maneuver_margin = sm - cmq / (2.0 * mu);
     out.maneuver_point = ref.point.x() + *out.maneuver_margin * ref.cref;
   }
-  if (!t.pitch_control) return out;
+  // Per g and per unit speed need the airspeed (a NASTRAN TRIM gives q and the pitch rate
+  // only): left out without it.
+  if (!t.pitch_control || !(t.speed > 0)) return out;
   const std::string control = m.panels().control_names[*t.pitch_control];
   const double cld = d.get("CL", control), cmd = d.get("Cm", control);
   const double det = cla * cmd - cld * cma;

@@ -21,7 +21,7 @@ void check_target(const TrimTarget& t) {
   if (!(t.weight > 0)) throw AnalysisError(fmt::format("trim: weight {} N, expected > 0", t.weight));
   if (!(t.dynamic_pressure > 0))
     throw AnalysisError(fmt::format("trim: dynamic pressure {} Pa, expected > 0", t.dynamic_pressure));
-  if (!(t.speed > 0)) throw AnalysisError(fmt::format("trim: airspeed {} m/s, expected > 0", t.speed));
+  if (!t.qhat && !(t.speed > 0)) throw AnalysisError(fmt::format("trim: airspeed {} m/s, expected > 0", t.speed));
 }
 
 double required_cl(const CoefficientModel& m, const TrimTarget& t) {
@@ -155,7 +155,7 @@ TrimResult trim_symmetric(const CoefficientModel& m, const TrimTarget& target, c
     if (k && *k >= m.control_count()) throw std::out_of_range("trim: control index");
   FlightCondition fc = start;
   if (fc.delta.empty()) fc.delta.assign(m.control_count(), 0.0);
-  fc.qhat = pullup_qhat(m, t);
+  fc.qhat = t.qhat ? *t.qhat : pullup_qhat(m, t);
   const bool lateral = t.roll_control.has_value();
   int iterations = 0;
   // Alternate the two sets until a pass changes nothing (one extra pass on a symmetric

@@ -35,6 +35,9 @@ struct TrimTarget {
   /// T = D + W sin(gamma), solved with the other equations (a climb or a glide).
   std::optional<double> thrust;
   double g = 9.80665;
+  /// The pitch rate q c/2V given instead of the pull-up's (n - 1) g c/2V^2 (a NASTRAN
+  /// TRIM fixes PITCH on its own): `speed` is then not needed.
+  std::optional<double> qhat;
   /// The control that trims the pitching moment (index in PanelSet::control_names);
   /// none: only the lift equation is solved and Cm is left as a residual.
   std::optional<std::size_t> pitch_control;

@@ -11,6 +11,7 @@
 #include "flexstab/config/inertia_check.hpp"
 #include "flexstab/config/input_fingerprint.hpp"
 #include "flexstab/config/nastran_geometry.hpp"
+#include "flexstab/config/nastran_trim.hpp"
 #include "flexstab/core/input_files.hpp"
 #include "flexstab/config/yaml_node.hpp"
 #include "flexstab/core/atmosphere.hpp"
@@ -115,7 +116,8 @@ std::vector<double> number_list(const Node& n) {
 
 /// A condition's (or a sweep's) `trim:` mapping.
 TrimInput read_trim(const Node& t, const core::UnitSystem& u) {
-  t.only({"load_factor", "flight_path", "thrust", "pitch_control", "roll_control", "yaw_control", "bank", "yawing_moment"});
+  t.only({"load_factor", "flight_path", "thrust", "pitch_control", "roll_control", "yaw_control", "bank", "yawing_moment",
+          "q"});
   if (t.has("flight_path") && t.has("thrust")) t["thrust"].fail("either flight_path or thrust", "both");
   TrimInput ti;
   ti.line = t.line();
@@ -124,6 +126,7 @@ TrimInput read_trim(const Node& t, const core::UnitSystem& u) {
   if (std::abs(ti.flight_path_deg) >= 90.0) t["flight_path"].fail("a flight-path angle in (-90, 90) deg", t["flight_path"].found());
   if (t.has("thrust")) ti.thrust = t["thrust"].positive() * u.force;
   ti.pitch_control = t.has("pitch_control") ? t["pitch_control"].text() : "";
+  if (t.has("q")) ti.qhat = t["q"].number();
   ti.roll_control = t.has("roll_control") ? t["roll_control"].text() : "";
   ti.yaw_control = t.has("yaw_control") ? t["yaw_control"].text() : "";
   if (ti.roll_control.empty() != ti.yaw_control.empty())
@@ -423,6 +426,10 @@ CaseInput read_case(const std::string& path) {
   c.title = top.has("title") ? top["title"].text() : "";
   const fs::path base = fs::path(path).parent_path();
   const Node geo = top["geometry"];
+  // The geometry deck's TRIM entries, for `conditions: [{nastran_trim: ID}]`.
+  std::optional<structure::BulkAero> deck_aero;
+  std::string deck_file;
+  core::UnitSystem deck_units;
   if (geo.node.IsScalar()) {
     const fs::path avl = base / geo.text();
     AvlReadOptions opt;
@@ -445,7 +452,10 @@ CaseInput read_case(const std::string& path) {
     const fs::path deck = base / geo["nastran"].text();
     std::error_code ec;
     if (!fs::is_regular_file(deck, ec)) geo["nastran"].fail("an existing bulk-data file (relative to the case file)", "'" + deck.string() + "'");
-    c.geometry = nastran_geometry(structure::read_nastran_aero(deck.string()), deck.string(), du.length / c.units.length);
+    deck_aero = structure::read_nastran_aero(deck.string());
+    deck_file = deck.string();
+    deck_units = du;
+    c.geometry = nastran_geometry(*deck_aero, deck.string(), du.length / c.units.length);
   } else if (geo.node.IsMap()) {
     c.geometry = inline_geometry(geo);
   } else {
@@ -568,6 +578,24 @@ CaseInput read_case(const std::string& path) {
     conds.fail("a list of flight conditions (or a sweep)", conds.found());
   for (std::size_t i = 0; top.has("conditions") && i < conds.node.size(); ++i) {
     const Node n = conds.at(i);
+    if (n.node.IsMap() && n.has("nastran_trim")) {
+      // A TRIM entry of the geometry deck (config/nastran_trim.hpp), as it is.
+      n.only({"name", "nastran_trim"});
+      if (!deck_aero) n["nastran_trim"].fail("a geometry given as {nastran: FILE} (the TRIM entries are that deck's)", "another geometry");
+      ConditionInput ci = nastran_trim_condition(*deck_aero, n["nastran_trim"].integer(), deck_file, deck_units);
+      ci.line = n.line();
+      if (n.has("name")) ci.name = n["name"].text();
+      if (!names.insert(ci.name).second) n["nastran_trim"].fail("a name not used by another condition", "'" + ci.name + "'");
+      try {
+        check_mach(ci.mach, c.file);
+      } catch (const InputError&) {
+        n["nastran_trim"].fail("a TRIM with |M - 1| >= 0.02 (linear theory has no transonic solution)",
+                               fmt::format("Mach {}", ci.mach));
+      }
+      for (const auto& [name, v] : ci.controls_deg) known_control(n["nastran_trim"], name, c.geometry);
+      c.conditions.push_back(ci);
+      continue;
+    }
     n.only({"name", "mach", "tas", "eas", "alpha", "beta", "p", "q", "r", "controls", "dynamic_pressure", "altitude",
             "density", "speed_of_sound", "trim"});
     ConditionInput ci;

@@ -26,6 +26,9 @@ struct TrimInput {
   double flight_path_deg = 0.0;
   std::optional<double> thrust;  ///< N (given thrust: the path angle is solved instead)
   std::string pitch_control;  ///< "" = alpha only (the moment is left as a residual)
+  /// The pitch rate q c/2V given (a NASTRAN TRIM's PITCH) instead of the pull-up's
+  /// (n - 1) g c/2V^2: the trim then needs no airspeed.
+  std::optional<double> qhat;
   /// Lateral trim: beta and these two controls, banked by `bank_deg`, against a thrust
   /// yawing moment (N m in the case's units, positive nose right).
   std::string roll_control, yaw_control;

@@ -89,6 +89,7 @@ std::string condition_fingerprint(const std::string& case_fp, const ConditionInp
                      number(tr.flight_path_deg), number(tr.thrust), tr.pitch_control.size(), tr.pitch_control,
                      tr.roll_control.size(), tr.roll_control, tr.yaw_control.size(), tr.yaw_control, number(tr.bank_deg),
                      number(tr.yawing_moment));
+    if (tr.qhat) t += fmt::format("trim q {}\n", number(*tr.qhat));
   }
   return core::sha256_hex(t);
 }

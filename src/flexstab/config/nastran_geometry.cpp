@@ -20,7 +20,8 @@ AvlGeometry nastran_geometry(const structure::BulkAero& aero, const std::string&
   g.sref = r.refs * f * f * (half ? 2.0 : 1.0);
   g.cref = r.refc * f;
   g.bref = r.refb * f;
-  g.xyzref = {0.0, 0.0, 0.0};  // RCSID 0: the rigid-body reference at the basic origin
+  // The moment reference: RCSID's origin (QRG AEROS; the f06's coefficients are about it).
+  g.xyzref = {r.reference_origin.x() * f, r.reference_origin.y() * f, r.reference_origin.z() * f};
   // Controls (AESURF): on each CAERO1 a control is the aft boxes, from one chordwise
   // division to the trailing edge, of a run of neighbouring strips; it becomes an AVL-style
   // CONTROL on the sections that bound the run (the panel is split there), hinge at that
@@ -118,8 +119,7 @@ AvlGeometry nastran_geometry(const structure::BulkAero& aero, const std::string&
   }
   if (g.surfaces.empty()) throw InputError(source, r.line, "CAERO1", "at least one CAERO1 panel", "none");
   if (!aero.not_read.empty())
-    g.warnings.push_back(source + ": aerodynamic cards not read (ignored): " + aero.not_read +
-                         " (controls, trim and beam splines are given in the case)");
+    g.warnings.push_back(source + ": aerodynamic cards not read (ignored): " + aero.not_read);
   return g;
 }
 

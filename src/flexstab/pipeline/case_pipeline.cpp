@@ -189,13 +189,15 @@ ConditionAnalysis CasePipeline::analyse(const config::ConditionInput& ci) {
     t.yaw_control = control(ci.trim->yaw_control, "yaw_control");
     t.bank = ci.trim->bank_deg * kRadPerDeg;
     t.yawing_moment = ci.trim->yawing_moment;
+    t.qhat = ci.trim->qhat;
     trim = t;
     if (!mass)
       throw InputError(c_.file, ci.trim->line, "conditions." + ci.name + ".trim",
                        "a mass model (case.mass or case.structure) to trim", "none");
-    if (!ci.tas)
+    if (!ci.tas && !ci.trim->qhat)
       throw InputError(c_.file, ci.trim->line, "conditions." + ci.name + ".trim",
-                       "an altitude or a density (trim needs density and airspeed)", "none");
+                       "an altitude or a density (trim needs density and airspeed), or the pitch rate given (trim.q)",
+                       "none");
   }
   if (!(mass || air || flex_)) return out;
   if (flex_ && !air)

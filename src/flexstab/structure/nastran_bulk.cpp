@@ -288,7 +288,7 @@ int data_fields(const std::string& card) {
   static const std::map<std::string, int> n = {{"GRID", 8},   {"CORD2R", 11}, {"MAT1", 12},   {"PBAR", 19},
                                                {"CBAR", 16},   {"CBEAM", 18},  {"CONM2", 14},  {"RBAR", 9},
                                                {"CAERO1", 16}, {"PAERO1", 7},  {"AEROS", 7},   {"SPLINE1", 10},
-                                               {"AESURF", 16}, {"BAROR", 8},   {"BEAMOR", 8}};
+                                               {"AESURF", 16}, {"BAROR", 8},   {"BEAMOR", 8},  {"AESTAT", 2},   {"SPLINE2", 12}};
   const auto it = n.find(card);
   return it == n.end() ? -1 : it->second;
 }
@@ -564,7 +564,11 @@ void read_card(Deck& d, const Card& c) {
     }
   } else if (n == "SUPORT") {
     for (int k = 0; k + 1 < c.size(); k += 2)
-      if (!c.blank(k)) d.suports.push_back({0, c.integer(k, "ID"), components(c, k + 1, "C"), c.line_of(k)});
+      if (!c.blank(k)) {
+        d.suports.push_back({0, c.integer(k, "ID"), components(c, k + 1, "C"), c.line_of(k)});
+        d.aero.suport_components += static_cast<int>(d.suports.back().components.size());
+        if (d.aero.suport_line == 0) d.aero.suport_line = c.line();
+      }
   } else if (n == "CAERO1") {
     BulkCaero1 a;
     a.eid = c.integer(0, "EID");
@@ -609,9 +613,8 @@ void read_card(Deck& d, const Card& c) {
   } else if (n == "AEROS") {
     if (d.aero.aeros) c.fail_card("AEROS", "one AEROS entry (QRG)", "a second one");
     BulkAeros a;
+    // ACSID and RCSID are resolved with the other frames (resolve_aero_frames).
     a.acsid = c.integer(0, "ACSID", 0), a.rcsid = c.integer(1, "RCSID", 0);
-    if (a.acsid != 0) c.fail(0, "ACSID", "0 or blank (the aerodynamic axes basic: x along the flow)", std::to_string(a.acsid));
-    if (a.rcsid != 0) c.fail(1, "RCSID", "0 or blank (the rigid-body reference at the basic origin)", std::to_string(a.rcsid));
     a.refc = c.real(2, "REFC"), a.refb = c.real(3, "REFB"), a.refs = c.real(4, "REFS");
     if (!(a.refc > 0)) c.fail(2, "REFC", "> 0", num(a.refc));
     if (!(a.refb > 0)) c.fail(3, "REFB", "> 0", num(a.refb));
@@ -663,11 +666,65 @@ void read_card(Deck& d, const Card& c) {
     if (sp.box2 < sp.box1) c.fail(3, "BOX2", ">= BOX1", std::to_string(sp.box2));
     sp.line = c.line();
     d.aero.spline1.push_back(sp);
+  } else if (n == "SPLINE2") {
+    BulkSpline2 sp;
+    sp.eid = c.integer(0, "EID");
+    sp.caero = c.integer(1, "CAERO"), sp.box1 = c.integer(2, "ID1"), sp.box2 = c.integer(3, "ID2");
+    sp.setg = c.integer(4, "SETG");
+    sp.dz = c.real(5, "DZ", 0.0);
+    if (sp.dz != 0.0) c.fail(5, "DZ", "0 or blank (the spline passes through the grids' deflections)", num(sp.dz));
+    // QRG SPLINE2: DTOR = EI/GJ of the spline beam, default 1.0; DTHX, DTHY blank = 0.0
+    // (rigid attachment), negative = that rotation not attached.
+    sp.dtor = c.real(6, "DTOR", 1.0);
+    if (!(sp.dtor > 0.0)) c.fail(6, "DTOR", "> 0 (the spline's EI/GJ)", num(sp.dtor));
+    sp.cid = c.integer(7, "CID", 0);
+    sp.dthx = c.real(8, "DTHX", 0.0), sp.dthy = c.real(9, "DTHY", 0.0);
+    for (int k : {10, 11})
+      if (!c.blank(k) && c.text(k) != "BOTH") c.fail(k, "USAGE", "BOTH or blank (one spline for forces and displacements)", c.text(k));
+    if (sp.box2 < sp.box1) c.fail(3, "ID2", ">= ID1", std::to_string(sp.box2));
+    sp.line = c.line();
+    d.aero.spline2.push_back(sp);
+  } else if (n == "AESTAT") {
+    const std::string label = c.text(1);
+    static const std::set<std::string> known = {"ANGLEA", "SIDES", "ROLL", "PITCH", "YAW", "URDD1",
+                                                "URDD2",  "URDD3", "URDD4", "URDD5", "URDD6"};
+    if (!known.count(label))
+      c.fail(1, "LABEL", "a rigid-body trim variable ANGLEA SIDES ROLL PITCH YAW URDD1 .. URDD6 (QRG AESTAT)",
+             "'" + label + "'");
+    if (d.aero.aestat.count(label)) c.fail(1, "LABEL", "a label no other AESTAT has", label);
+    d.aero.aestat[label] = c.line();
+  } else if (n == "TRIM") {
+    BulkTrim t;
+    t.id = c.integer(0, "SID");
+    if (d.aero.trims.count(t.id)) c.fail(0, "SID", "a TRIM id no other TRIM has", std::to_string(t.id));
+    t.mach = c.real(1, "MACH");
+    t.q = c.real(2, "Q");
+    if (!(t.mach >= 0.0)) c.fail(1, "MACH", ">= 0", num(t.mach));
+    if (!(t.q > 0.0)) c.fail(2, "Q", "> 0 (the dynamic pressure)", num(t.q));
+    t.aeqr = c.real(7, "AEQR", 1.0);
+    if (!(t.aeqr >= 0.0 && t.aeqr <= 1.0)) c.fail(7, "AEQR", "0.0 .. 1.0", num(t.aeqr));
+    // LABEL1 UX1 LABEL2 UX2 on the first line (fields 3..6), then pairs from field 8 on.
+    std::vector<int> at = {3, 5};
+    for (int k = 8; k < c.size(); k += 2) at.push_back(k);
+    for (const int k : at) {
+      if (c.blank(k) && c.blank(k + 1)) continue;
+      const std::string label = c.text(k);
+      if (label.empty()) c.fail(k, "LABEL", "a trim variable's label before its value", "blank");
+      for (const auto& [l, v] : t.fixed)
+        if (l == label) c.fail(k, "LABEL", "each trim variable once", label + " twice");
+      t.fixed.emplace_back(label, c.real(k + 1, "UX (" + label + ")"));
+    }
+    t.line = c.line();
+    d.aero.trims[t.id] = t;
   } else if (n == "PARAM") {
     const std::string p = c.text(0);
     if (p == "WTMASS") {
       d.wtmass = c.real(1, "WTMASS value");
       if (!(d.wtmass > 0.0)) c.fail(1, "WTMASS value", "> 0", num(d.wtmass));
+    } else if (p == "AUNITS") {
+      // QRG PARAM AUNITS: the TRIM's accelerations are divided by it (1/g: given in g).
+      d.aero.aunits = c.real(1, "AUNITS value");
+      if (!(d.aero.aunits > 0.0)) c.fail(1, "AUNITS value", "> 0", num(d.aero.aunits));
     } else {
       note_unsupported(d, "PARAM," + p);
     }
@@ -954,7 +1011,7 @@ int BulkModel::node_of(int grid_id) const {
 namespace {
 bool is_aero_card(const std::string& n) {
   return n == "CAERO1" || n == "PAERO1" || n == "AEFACT" || n == "AEROS" || n == "SET1" || n == "SPLINE1" ||
-         n == "AESURF" || n == "AELIST";
+         n == "SPLINE2" || n == "AESURF" || n == "AELIST" || n == "AESTAT" || n == "TRIM";
 }
 
 // Cross-references of the aerodynamic cards: each CAERO1's PAERO1 and AEFACT lists, box ids
@@ -990,6 +1047,28 @@ void check_aero(const BulkAero& a, const std::string& src) {
                        std::to_string(sp.box1) + " .. " + std::to_string(sp.box2));
     if (!a.set1.count(sp.setg)) throw InputError(src, sp.line, who + " SETG", "a SET1 id", std::to_string(sp.setg));
   }
+  for (const auto& sp : a.spline2) {
+    const std::string who = "SPLINE2 " + std::to_string(sp.eid);
+    const auto it = a.caero1.find(sp.caero);
+    if (it == a.caero1.end()) throw InputError(src, sp.line, who + " CAERO", "a CAERO1 id", std::to_string(sp.caero));
+    const long long n = boxes[sp.caero];
+    if (sp.box1 < sp.caero || sp.box2 > sp.caero + n - 1)
+      throw InputError(src, sp.line, who + " ID1 ID2",
+                       "boxes of CAERO1 " + std::to_string(sp.caero) + " (" + std::to_string(sp.caero) + " .. " +
+                           std::to_string(sp.caero + n - 1) + ")",
+                       std::to_string(sp.box1) + " .. " + std::to_string(sp.box2));
+    if (!a.set1.count(sp.setg)) throw InputError(src, sp.line, who + " SETG", "a SET1 id", std::to_string(sp.setg));
+  }
+  // QRG TRIM: each label is a trim variable of an AESTAT or an AESURF.
+  for (const auto& [id, t] : a.trims)
+    for (const auto& [label, v] : t.fixed) {
+      bool known = a.aestat.count(label) > 0;
+      for (const auto& s : a.aesurf) known = known || s.label == label;
+      if (!known)
+        throw InputError(src, t.line, "TRIM " + std::to_string(id) + " LABEL " + label,
+                         "a trim variable of an AESTAT or AESURF entry", "'" + label + "' defined by neither");
+      (void)v;
+    }
 }
 }  // namespace
 
@@ -1028,7 +1107,7 @@ std::vector<double> BulkAero::chord_divisions(const BulkCaero1& c, const std::st
 
 namespace {
 // Each AESURF's hinge axis (its CID1's y axis, QRG AESURF) and its AELIST.
-void resolve_aesurf(Deck& d) {
+void resolve_aero_frames(Deck& d) {
   for (auto& a : d.aero.aesurf) {
     if (!d.aero.aelist.count(a.alid1))
       throw InputError(d.src, a.line, "AESURF " + std::to_string(a.id) + " ALID1", "an AELIST with that id (the control's boxes)",
@@ -1039,6 +1118,24 @@ void resolve_aesurf(Deck& d) {
     }
     const Frame f = Builder(d).frame(a.cid1, a.line);
     a.hinge_axis = f.R.row(1).transpose();
+  }
+  for (auto& sp : d.aero.spline2) {
+    // QRG SPLINE2: the spline's axis is CID's y axis (projected onto the panel later).
+    const Frame f = Builder(d).frame(sp.cid, sp.line);
+    sp.axis_origin = f.origin;
+    sp.axis_y = f.R.row(1).transpose();
+  }
+  if (d.aero.aeros) {
+    BulkAeros& r = *d.aero.aeros;
+    // ACSID: flexstab's aerodynamic axes are basic (x along the flow, z up); a frame turned
+    // from them would change what alpha means, so only its origin may differ.
+    const Frame ac = Builder(d).frame(r.acsid, r.line);
+    if (!ac.R.isIdentity(1e-9))
+      throw InputError(d.src, r.line, "AEROS ACSID", "a frame with the basic axes (x along the flow, z up; any origin)",
+                       "coordinate system " + std::to_string(r.acsid) + " turned from basic");
+    const Frame rc = Builder(d).frame(r.rcsid, r.line);
+    r.reference_origin = rc.origin;
+    r.reference_axes = rc.R;
   }
 }
 }  // namespace
@@ -1068,7 +1165,7 @@ BulkModel parse_nastran_bulk(const std::string& text, const std::string& source)
     if (o->v) e.v = *o->v;
   }
   check_aero(d.aero, source);
-  resolve_aesurf(d);
+  resolve_aero_frames(d);
   BulkModel out = Builder(d).build();
   out.aero = d.aero;
   return out;
@@ -1085,7 +1182,7 @@ BulkAero read_nastran_aero(const std::string& path) {
   std::map<std::string, int> skipped;
   std::vector<std::string> order;
   for (const RawCard& r : split_cards(ss.str(), path)) {
-    if (r.name == "CORD2R") {  // the controls' hinge frames
+    if (r.name == "CORD2R" || r.name == "SUPORT" || r.name == "PARAM") {  // frames, trim equations, AUNITS
       const Card c(r, path);
       refuse_extra_fields(c);
       read_card(d, c);
@@ -1107,7 +1204,7 @@ BulkAero read_nastran_aero(const std::string& path) {
   }
   if (d.aero.caero1.empty()) throw InputError(path, 0, "CAERO1", "at least one CAERO1 panel", "none");
   check_aero(d.aero, path);
-  resolve_aesurf(d);
+  resolve_aero_frames(d);
   for (const auto& n : order)
     d.aero.not_read += (d.aero.not_read.empty() ? "" : ", ") + n + " (" + std::to_string(skipped[n]) + ")";
   return d.aero;

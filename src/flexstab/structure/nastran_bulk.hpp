@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "flexstab/structure/beam_model.hpp"
 
 namespace flexstab::structure {
@@ -51,7 +53,7 @@ struct BulkConstraint {
 // The static-aeroelastic (SOL 144) aerodynamic cards (QRG, "Bulk Data Entries"), read as
 // written (deck units); config/nastran_geometry turns them into lifting surfaces and plate
 // splines. Read: CAERO1 (panels and their divisions), PAERO1, AEFACT, AEROS (references and
-// the X-Z symmetry), SET1, SPLINE1.
+// the X-Z symmetry), SET1, SPLINE1, SPLINE2, AESURF, AELIST, AESTAT, TRIM, PARAM AUNITS.
 struct BulkCaero1 {
   int eid = 0, pid = 0, cp = 0, nspan = 0, nchord = 0, lspan = 0, lchord = 0, igid = 0;
   Vec3 p1 = Vec3::Zero(), p4 = Vec3::Zero();  ///< leading-edge points, basic (CP 0)
@@ -84,6 +86,30 @@ struct BulkAeros {
   double refc = 0, refb = 0, refs = 0;
   int symxz = 0, symxy = 0;
   int line = 0;
+  /// RCSID resolved (basic): its origin is the moment reference of the deck's coefficients
+  /// and its axes the frame of the TRIM's rigid-body accelerations URDD1..6 (rows: x, y, z).
+  Vec3 reference_origin = Vec3::Zero();
+  Eigen::Matrix3d reference_axes = Eigen::Matrix3d::Identity();
+};
+
+/// A beam (linear) spline (QRG SPLINE2): the boxes BOX1..BOX2 of CAERO `caero` follow the
+/// grids of SET1 `setg` through a beam along the y axis of CID (projected onto the panel).
+/// DTHX, DTHY < 0: that rotation of the grids is not attached; 0 rigid; > 0 flexible (deck
+/// units). axis_origin / axis_y: CID's origin and y axis in basic.
+struct BulkSpline2 {
+  int eid = 0, caero = 0, box1 = 0, box2 = 0, setg = 0, cid = 0;
+  double dz = 0, dtor = 1.0, dthx = 0, dthy = 0;
+  Vec3 axis_origin = Vec3::Zero(), axis_y = Vec3::UnitY();
+  int line = 0;
+};
+
+/// A TRIM entry (QRG TRIM): Mach, dynamic pressure (deck units), the fixed trim variables
+/// (label, value) in the order written; every AESTAT / AESURF label not listed is free.
+struct BulkTrim {
+  int id = 0;
+  double mach = 0, q = 0, aeqr = 1.0;
+  std::vector<std::pair<std::string, double>> fixed;
+  int line = 0;
 };
 
 struct BulkAero {
@@ -94,6 +120,13 @@ struct BulkAero {
   std::map<int, std::vector<int>> set1;         ///< SID -> grids (THRU expanded)
   std::map<int, int> set1_line;
   std::vector<BulkSpline1> spline1;
+  std::vector<BulkSpline2> spline2;
+  std::map<int, BulkTrim> trims;
+  std::map<std::string, int> aestat;            ///< AESTAT label -> line (the rigid-body trim variables)
+  double aunits = 1.0;                          ///< PARAM AUNITS (accelerations in g when 1/g)
+  /// SUPORT components over the deck (QRG SUPORT: the rigid-body DOFs whose equations the
+  /// free trim variables satisfy), and the line of the first SUPORT.
+  int suport_components = 0, suport_line = 0;
   std::vector<BulkAesurf> aesurf;
   std::map<int, std::vector<int>> aelist;       ///< SID -> boxes (THRU expanded)
   std::map<int, int> aelist_line;
@@ -101,7 +134,7 @@ struct BulkAero {
   /// read_nastran_aero: the aerodynamic cards of the deck it does not read (AESURF, TRIM,
   /// SPLINE2, CAERO2 ...), with counts, in one line; empty when none.
   std::string not_read;
-  bool empty() const { return caero1.empty() && spline1.empty() && !aeros; }
+  bool empty() const { return caero1.empty() && spline1.empty() && spline2.empty() && !aeros; }
   /// The division points of a CAERO1 along its span (1 -> 4) and chord (leading -> trailing
   /// edge), fractions 0 = d_0 < ... < d_n = 1: n equal boxes (NSPAN, NCHORD) or the AEFACT
   /// list LSPAN, LCHORD. InputError (file, line, field) on a missing or bad list.
