@@ -6,6 +6,7 @@
 // error each).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -378,4 +379,52 @@ TEST(NastranTrim, TrimsFlexstabCannotSolveAreOneClearErrorEach) {
   // A pitch acceleration: not a steady trim.
   m = error_of("accelerating", "TRIM,1,0.3,5000.,URDD3,-1.0,URDD5,0.5\n,PITCH,0.0\n");
   EXPECT_NE(m.find("TRIM 1 URDD5: expected 0 (flexstab maps symmetric, steady TRIMs"), std::string::npos) << m;
+}
+
+// A SPLINE2 deck runs as it is: the wing's boxes on a linear spline along the swept wing
+// axis (CID 20's y axis) through the chord grids (DTHX, DTHY -1: the RBAR-tied fore and aft
+// grids give the twist), imaged for the half model; the elastic airplane differs from the
+// rigid one, and a spline over part of the panel, or on a panel that is not there, is one
+// clear error each. (The kinematics are checked against their closed forms in
+// test_spline and against the elastic axis' own in test_aero_coupling.)
+TEST(NastranGeometry, Spline2CardsCarryTheWingOnALinearSpline) {
+  // Arrange: CID 20 at the wing root, y along the wing axis (0.1 aft per 1.6 out).
+  const std::string spline2 = R"(CORD2R,20,,3.5,0.,0.,3.5,0.,1.
+,4.5,-0.0625,0.
+SPLINE2,5001,1001,1001,1032,7001,0.,1.,20
+,-1.,-1.
+SET1,7001,111,112,113,114,115,211
+,212,213,214,215
+)";
+  std::ofstream(dir() / "s2.bdf") << sol144_deck(spline2);
+  const std::string cond = "conditions:\n  - {name: c, mach: 0.3, alpha: 2.0, altitude: 3000}\n";
+  const auto c = write_case("s2.yaml", "{nastran: s2.bdf}", "structure:\n  nastran: s2.bdf\n  clamp: {grid: 3}\n" + cond);
+  // Act
+  pipeline::CasePipeline p(c, nullptr);
+  const auto r = p.analyse(c.conditions.front());
+  // Assert
+  ASSERT_EQ(c.structure->loading.lines.size(), 2u);  // the wing and its image
+  EXPECT_EQ(c.structure->loading.lines[1].side, -1);
+  ASSERT_EQ(r.columns.size(), 3u);
+  const double rigid = r.columns[0].stability.derivatives.get("CL", "alpha");
+  for (std::size_t k = 1; k < 3; ++k) {
+    const double e = r.columns[k].stability.derivatives.get("CL", "alpha");
+    EXPECT_TRUE(std::isfinite(e));
+    EXPECT_GT(std::abs(e / rigid - 1.0), 1e-3) << r.columns[k].name;
+    EXPECT_LT(std::abs(e / rigid - 1.0), 0.5) << r.columns[k].name;
+  }
+  // Part of the panel, and a panel that is not there.
+  std::string part = spline2;
+  part.replace(part.find("1001,1032"), 9, "1001,1010");
+  std::ofstream(dir() / "s2_part.bdf") << sol144_deck(part);
+  std::string m = expect_input_error("s2_part.yaml", "{nastran: s2_part.bdf}",
+                                     "structure:\n  nastran: s2_part.bdf\n  clamp: {grid: 3}\n" + cond);
+  EXPECT_NE(m.find("SPLINE2 5001 ID1 ID2"), std::string::npos) << m;
+  EXPECT_NE(m.find("a spline over part of a panel is not read"), std::string::npos) << m;
+  std::string none = spline2;
+  none.replace(none.find("5001,1001,1001"), 14, "5001,1009,1009");
+  std::ofstream(dir() / "s2_none.bdf") << sol144_deck(none);
+  m = expect_input_error("s2_none.yaml", "{nastran: s2_none.bdf}",
+                         "structure:\n  nastran: s2_none.bdf\n  clamp: {grid: 3}\n" + cond);
+  EXPECT_NE(m.find("SPLINE2 5001 CAERO: expected a CAERO1 id, found 1009"), std::string::npos) << m;
 }

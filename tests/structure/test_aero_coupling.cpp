@@ -331,3 +331,63 @@ TEST(AeroCoupling, NoalbeSurfaceGetsNoElasticIncidence) {
     }
   }
 }
+
+// A NASTRAN SPLINE2 through the nodes of an elastic axis, its rotations rigidly attached
+// (DTHX = DTHY = 0), the spline axis along the elastic axis: the free beam through the
+// nodes' deflections and slopes is the element's own cubic Hermite deflection and its twist
+// is linear (structure/spline.hpp), so on an unswept wing the two mean the same attachment.
+// Everything the static-elastic and the rate solutions take from the coupling (the elastic
+// incidence, the load transfer and the normalwash of the structure's velocity) agrees to
+// round-off (1e-12 of the largest entry): the elastic derivatives are the same numbers.
+// (On a swept axis they differ by design: the spline's box slopes are the derivative of its
+// cubic, the axis' the linear interpolation of the nodal rotations.)
+TEST(AeroCoupling, LinearSplineThroughTheAxisNodesIsTheAxisAttachment) {
+  // Arrange: an unswept wing (x 0 .. 2 at every station), the axis at x = 0.8 from the root
+  // to the tip with unequal elements, and its image.
+  config::AvlGeometry g = support::header(20.0, 2.0, 10.0);
+  config::AvlSurface wing;
+  wing.name = "wing";
+  wing.nchord = 4;
+  wing.yduplicate = true;
+  wing.sections = {support::section(0, 0, 0, 2.0, 7), support::section(0, 5.0, 0, 2.0)};
+  g.surfaces = {wing};
+  const geometry::PanelSet ps = geometry::build_panels(g);
+  structure::BeamModel model;
+  structure::BeamProperties p;
+  p.EI1 = 1e6, p.EI2 = 1e7, p.GJ = 5e5, p.mass_per_length = 10, p.pitch_inertia = 1;
+  const double ys[5] = {0.0, 1.0, 2.5, 3.5, 5.0};
+  for (int side : {+1, -1}) {
+    structure::ElasticAxis a;
+    a.name = side > 0 ? "wing" : "wing (image)";
+    for (double y : ys) a.nodes.push_back(Vec3(0.8, side * y, 0.0));
+    a.elements.assign(4, p);
+    model.add_axis(a);
+  }
+  model.add_joint({0, 0}, {1, 0});
+  const structure::AssembledModel am = structure::assemble(model);
+  structure::SurfaceLoading by_axis{{{0, "wing", +1, 0}, {1, "wing", -1, 0}}, {}, {}, {}};
+  structure::SurfaceLoading by_spline;
+  for (int side : {+1, -1}) {
+    structure::LinearSplineLoading l;
+    l.surface = "wing";
+    l.side = side;
+    for (int k = 0; k < 5; ++k) l.nodes.push_back(model.global_node({side > 0 ? 0 : 1, k}));
+    l.axis_origin = Vec3(0.8, 0.0, 0.0);
+    l.axis_y = Vec3(0.0, side, 0.0);
+    by_spline.lines.push_back(l);
+  }
+  // Act
+  const auto a = structure::couple(ps, 1.0, am, &model, by_axis);
+  const auto b = structure::couple(ps, 1.0, am, &model, by_spline);
+  // Assert
+  auto same = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const char* what) {
+    ASSERT_EQ(x.rows(), y.rows()) << what;
+    ASSERT_EQ(x.cols(), y.cols()) << what;
+    const double big = y.cwiseAbs().maxCoeff();
+    EXPECT_GT(big, 0.0) << what;
+    EXPECT_LT((x - y).cwiseAbs().maxCoeff(), 1e-12 * big) << what;
+  };
+  same(a.incidence(ps), b.incidence(ps), "elastic incidence");
+  same(a.load(ps, 1.0), b.load(ps, 1.0), "load transfer");
+  same(a.translation_incidence(ps), b.translation_incidence(ps), "normalwash of the structure's velocity");
+}

@@ -541,3 +541,104 @@ TEST(BeamSpline, RefusesInputsItCannotBuildFrom) {
   const BeamSpline sp = beam_spline({Vec3(0, 0, 0), Vec3(1, 0, 0)}, pts);
   EXPECT_THROW(normal_displacement_map(sp, {Vec3::Zero()}), InputError);
 }
+
+// ---------------------------------------------------------------------------------------
+// Linear spline (NASTRAN SPLINE2): the free beam's own properties, each from its closed
+// form: rigid-body planes reproduced for every attachment (the equilibrium conditions),
+// the cubic Hermite interpolant between stations with the rotations rigidly attached (the
+// unloaded Euler beam), linear deflection and constant twist beyond the ends (free ends),
+// and the twist of grids at one station taken from their offsets when unattached.
+namespace {
+// Grid DOFs (w, theta about ex', theta about ey') of the plane w = c0 + c1 x' + c2 y':
+// the slope dw/dy' is the rotation about ex', and -dw/dx' the rotation about ey'.
+Eigen::VectorXd plane_dofs(const std::vector<Vec3>& pts, double c0, double c1, double c2) {
+  Eigen::VectorXd d(3 * pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) d.segment<3>(3 * i) << c0 + c1 * pts[i].x() + c2 * pts[i].y(), c2, -c1;
+  return d;
+}
+}  // namespace
+
+TEST(LinearSpline, ReproducesRigidPlanesForEveryAttachment) {
+  // Arrange: grids off the axis (a swept wing's fore and aft spar grids), axis basic y.
+  const std::vector<Vec3> grids = {{0.3, 0.0, 0}, {-0.4, 0.1, 0}, {0.2, 2.0, 0}, {-0.5, 2.2, 0}, {0.1, 4.5, 0}};
+  const std::vector<Vec3> aero = {{0.0, -1.0, 0}, {0.7, 1.3, 0}, {-0.2, 3.1, 0}, {0.4, 6.0, 0}};
+  const Eigen::VectorXd d = plane_dofs(grids, 0.2, -0.7, 0.35);
+  for (double f : {0.0, -1.0, 0.3}) {
+    LinearSplineOptions o;
+    o.dthx = f, o.dthy = f, o.dtor = 2.5;
+    // Act
+    const LinearSpline s = linear_spline(grids, aero, Vec3::Zero(), Vec3::UnitY(), Vec3::UnitZ(), o);
+    // Assert (to 1e-10: rigid attachments at stations 0.1 apart make the system stiff;
+    // 4e-12 is seen there, 1e-15 otherwise)
+    const Eigen::VectorXd w = s.G * d, wx = s.dGdx * d, wy = s.dGdy * d;
+    for (std::size_t p = 0; p < aero.size(); ++p) {
+      EXPECT_NEAR(w(p), 0.2 - 0.7 * aero[p].x() + 0.35 * aero[p].y(), 1e-10) << "flexibility " << f;
+      EXPECT_NEAR(wx(p), -0.7, 1e-10) << "flexibility " << f;
+      EXPECT_NEAR(wy(p), 0.35, 1e-10) << "flexibility " << f;
+    }
+  }
+}
+
+TEST(LinearSpline, RigidlyAttachedRotationsGiveTheHermiteCubicAndLinearTwist) {
+  // Arrange: three grids on the axis y' (basic -x here: a spline axis along the fuselage,
+  // plane normal z), stations 0, 1, 2.5, with deflections, slopes and twists.
+  const Vec3 O(1.0, 0.5, 0.0), ey(-1.0, 0.0, 0.0), n = Vec3::UnitZ();
+  const double ys[3] = {0.0, 1.0, 2.5}, w[3] = {0.1, -0.2, 0.4}, s[3] = {0.3, 0.0, -0.5}, t[3] = {0.02, -0.01, 0.05};
+  std::vector<Vec3> grids;
+  Eigen::VectorXd d(9);
+  for (int i = 0; i < 3; ++i) {
+    grids.push_back(O + ys[i] * ey);
+    d.segment<3>(3 * i) << w[i], s[i], t[i];
+  }
+  const Vec3 ex = ey.cross(n);
+  const double at[5] = {-0.6, 0.4, 1.0, 1.9, 3.3}, off = 0.25;
+  std::vector<Vec3> aero;
+  for (double y : at) aero.push_back(O + y * ey + off * ex);
+  // Act
+  const LinearSpline sp = linear_spline(grids, aero, O, ey, n);
+  const Eigen::VectorXd W = sp.G * d;
+  // Assert: the closed forms, point by point.
+  auto hermite = [&](int i, double y) {
+    const double h = ys[i + 1] - ys[i], u = (y - ys[i]) / h;
+    const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u, h01 = -2 * u * u * u + 3 * u * u,
+                 h11 = u * u * u - u * u;
+    return h00 * w[i] + h10 * h * s[i] + h01 * w[i + 1] + h11 * h * s[i + 1];
+  };
+  auto twist = [&](double y) {
+    if (y <= ys[0]) return t[0];
+    if (y >= ys[2]) return t[2];
+    const int i = y < ys[1] ? 0 : 1;
+    return t[i] + (t[i + 1] - t[i]) * (y - ys[i]) / (ys[i + 1] - ys[i]);
+  };
+  auto bending = [&](double y) {
+    if (y < ys[0]) return w[0] + s[0] * (y - ys[0]);  // free end: linear
+    if (y > ys[2]) return w[2] + s[2] * (y - ys[2]);
+    return hermite(y < ys[1] ? 0 : 1, y);
+  };
+  EXPECT_LT((sp.ex - ex).norm(), 1e-15);
+  for (int p = 0; p < 5; ++p) EXPECT_NEAR(W(p), bending(at[p]) - off * twist(at[p]), 1e-12) << "y' = " << at[p];
+  EXPECT_NEAR((sp.dGdx * d)(1), -twist(at[1]), 1e-12);
+}
+
+TEST(LinearSpline, GridsAtOneStationTakeTheTwistFromTheirOffsets) {
+  // Arrange: the all-moving canard of the MSC FSW example (HA144A): two fuselage grids at
+  // one station of the spanwise spline axis, 2.5 ahead and 7.5 behind it, DTHX 1.0 (the
+  // fuselage roll, averaged), DTHY -1 (its pitch rotation not attached).
+  const std::vector<Vec3> grids = {{-2.5, 0.0, 0.0}, {7.5, 0.0, 0.0}};
+  const std::vector<Vec3> aero = {{-1.0, 1.0, 0.0}, {4.0, 3.0, 0.0}};
+  LinearSplineOptions o;
+  o.dthx = 1.0, o.dthy = -1.0;
+  Eigen::VectorXd d(6);
+  d << 0.1, 0.02, 0.7, 0.3, 0.04, -0.9;  // the pitch rotations (0.7, -0.9) are ignored
+  // Act
+  const LinearSpline s = linear_spline(grids, aero, Vec3::Zero(), Vec3::UnitY(), Vec3::UnitZ(), o);
+  const Eigen::VectorXd w = s.G * d;
+  // Assert: the chord through the two grids' deflections, rolled by the mean slope.
+  for (int p = 0; p < 2; ++p) {
+    const double chord = 0.1 + (0.3 - 0.1) * (aero[p].x() + 2.5) / 10.0;
+    EXPECT_NEAR(w(p), chord + 0.03 * aero[p].y(), 1e-12);
+  }
+  // Without the slope attached nothing fixes the roll: refused, not guessed.
+  o.dthx = -1.0;
+  EXPECT_THROW(linear_spline(grids, aero, Vec3::Zero(), Vec3::UnitY(), Vec3::UnitZ(), o), InputError);
+}

@@ -515,6 +515,7 @@ CaseInput read_case(const std::string& path) {
     // SPLINE1 cards).
     for (const auto& l : c.structure->loading.axes) named.insert(l.surface);
     for (const auto& l : c.structure->loading.plates) named.insert(l.surface);
+    for (const auto& l : c.structure->loading.lines) named.insert(l.surface);
     for (const auto& l : c.structure->loading.rigid) named.insert(l.surface);
     std::string loose;
     for (const auto& s : c.geometry.surfaces)

@@ -215,6 +215,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
   // The deck's SPLINE1 cards as plate splines (when the case gives no splines), in SI.
   std::shared_ptr<const structure::BulkModel> deck;
   std::string deck_path;
+  double deck_length = 1.0;  // metres per deck length unit
   if (top.has("nastran")) {
     const Node nas = top["nastran"];
     std::string file;
@@ -230,6 +231,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     out.deck_units = du.name;
     const std::string path = (base / file).string();
     deck_path = path;
+    deck_length = du.length;
     // Converted once here: everything downstream is SI (WTMASS is applied by the reader).
     const structure::BulkModel bulk = structure::to_si(structure::read_nastran_bulk(path), du);
     // AEROS SYMXZ = 1 declares the deck a half model (unless `half:` says otherwise).
@@ -357,7 +359,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
       out.loading.plates.push_back(p);
       add_image(p);
     }
-  } else if (deck && !deck->aero.spline1.empty()) {
+  } else if (deck && (!deck->aero.spline1.empty() || !deck->aero.spline2.empty())) {
     // The deck's SPLINE1 cards: each an infinite plate spline through its SET1 grids over
     // the boxes of one CAERO1 (config/nastran_geometry names its surface).
     const auto& aero = deck->aero;
@@ -386,13 +388,54 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
       // A panel in the plane of symmetry (a fin) is its own image: nothing more to carry.
       if (!c.in_plane()) add_image(p);
     }
+    // The deck's SPLINE2 cards: each a linear (beam) spline through its SET1 grids over the
+    // boxes of one CAERO1, along CID's y axis (structure/spline.hpp linear_spline).
+    for (const auto& s2 : aero.spline2) {
+      const auto& c = aero.caero1.at(s2.caero);
+      const int boxes = static_cast<int>((aero.span_divisions(c, deck_path).size() - 1) *
+                                         (aero.chord_divisions(c, deck_path).size() - 1));
+      if (s2.box1 != c.eid || s2.box2 != c.eid + boxes - 1)
+        throw InputError(deck_path, s2.line, "SPLINE2 " + std::to_string(s2.eid) + " ID1 ID2",
+                         "every box of CAERO1 " + std::to_string(c.eid) + " (" + std::to_string(c.eid) + " .. " +
+                             std::to_string(c.eid + boxes - 1) + "; a spline over part of a panel is not read)",
+                         std::to_string(s2.box1) + " .. " + std::to_string(s2.box2));
+      structure::LinearSplineLoading l;
+      l.surface = caero1_surface_name(c.eid);
+      l.line = s2.line;
+      for (const int id : aero.set1.at(s2.setg)) {
+        const auto it = deck->grids.find(id);
+        const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
+        if (node < 0)
+          throw InputError(deck_path, aero.set1_line.at(s2.setg), "SET1 " + std::to_string(s2.setg) + " G",
+                           "grids of the deck on a CBAR/CBEAM or tied to one", std::to_string(id));
+        l.nodes.push_back(node);
+        l.points.push_back(it->second.position);
+      }
+      // The deck's frames are in its units (to_si scaled the grids): the axis origin and
+      // the rotational flexibilities (length, EI = 1) alike.
+      l.axis_origin = s2.axis_origin * deck_length;
+      l.axis_y = s2.axis_y;
+      l.options.dtor = s2.dtor;
+      l.options.dthx = s2.dthx < 0 ? -1.0 : s2.dthx * deck_length;
+      l.options.dthy = s2.dthy < 0 ? -1.0 : s2.dthy * deck_length;
+      out.loading.lines.push_back(l);
+      if (!c.in_plane() && !image_of.empty()) {
+        structure::LinearSplineLoading q = l;
+        q.side = -1;
+        for (auto& nd : q.nodes) nd = image_of[static_cast<std::size_t>(nd)];
+        for (auto& x : q.points) x = reflect(x);
+        q.axis_origin = reflect(q.axis_origin);
+        q.axis_y = reflect(q.axis_y);
+        out.loading.lines.push_back(q);
+      }
+    }
   }
   // A rigid attachment's grid: a grid tied to a node rides on that node (same kinematics).
   read_attachments(top, out, [&](const Node& n) {
     const int node = grid_of(n).first;
     return std::pair<int, int>{node, image_of.empty() ? node : image_of[static_cast<std::size_t>(node)]};
   }, "grid");
-  if (!top.has("splines") && !top.has("attach") && out.loading.plates.empty())
+  if (!top.has("splines") && !top.has("attach") && out.loading.plates.empty() && out.loading.lines.empty())
     top.fail("splines: [{surface, grids}], attach: [{surface, grid}] or the deck's SPLINE1 cards carrying the lifting "
              "surfaces", "none of them");
   return out;

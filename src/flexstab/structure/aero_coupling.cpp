@@ -33,6 +33,7 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
   std::vector<std::string> carrier;
   for (const auto& l : loading.axes) carrier.push_back("axis '" + axes->axis(l.axis).name + "'");
   for (const auto& p : loading.plates) carrier.push_back("a plate spline (line " + std::to_string(p.line) + ")");
+  for (const auto& p : loading.lines) carrier.push_back("a linear spline (line " + std::to_string(p.line) + ")");
   for (const auto& r : loading.rigid) carrier.push_back("node " + std::to_string(r.node) + " (rigid)");
   std::vector<int> carrier_of_surface(ps.surfaces.size(), -1);
   auto claim_one = [&](int c, const std::string& what, const std::string& surface, int side, int line) {
@@ -57,6 +58,7 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
     ++c;
   }
   for (const auto& p : loading.plates) claim(c++, "plate spline", p.surface, p.side, p.line);
+  for (const auto& p : loading.lines) claim(c++, "linear spline", p.surface, p.side, p.line);
   for (const auto& r : loading.rigid) claim(c++, "attach", r.surface, r.side, r.line);
   std::string loose;
   for (std::size_t s = 0; s < ps.surfaces.size(); ++s)
@@ -81,7 +83,8 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
     out.panel_axis[i] = sp;
     members[sp].push_back(i);
   }
-  const std::size_t first_plate = loading.axes.size(), first_rigid = first_plate + loading.plates.size();
+  const std::size_t first_plate = loading.axes.size(), first_line = first_plate + loading.plates.size(),
+                    first_rigid = first_line + loading.lines.size();
   for (std::size_t sp = 0; sp < carrier.size(); ++sp) {
     const auto& idx = members[sp];
     if (idx.empty()) continue;
@@ -118,6 +121,44 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
         tra.block(row, col + 3, 3, 3) = -cross(cen[k] - N);
         trc.block(row, col, 3, 3) = Mat3::Identity();
         trc.block(row, col + 3, 3, 3) = -cross(cps[k] - N);
+      }
+      continue;
+    }
+    if (sp >= first_line) {
+      // Linear spline: w along the surface's mean normal; each grid's (w, theta about ex',
+      // theta about ey') from its node, theta = (dw/dy') ex' - (dw/dx') ey' at the points.
+      const LinearSplineLoading& ll = loading.lines[sp - first_line];
+      if (!ll.points.empty() && ll.points.size() != ll.nodes.size())
+        throw std::invalid_argument("couple: a linear spline's points are one per node");
+      Vec3 normal = Vec3::Zero();
+      for (const auto i : idx) normal += ps.normal(i) * ps.area[i];
+      std::vector<Vec3> grid;
+      for (std::size_t g = 0; g < ll.nodes.size(); ++g) {
+        const int node = ll.nodes[g];
+        if (node < 0 || node >= nodes)
+          throw InputError("structure", ll.line, "linear spline of '" + ll.surface + "' nodes",
+                           "nodes of the structural model", std::to_string(node));
+        grid.push_back(ll.points.empty() ? am.positions[node] : ll.points[g]);
+      }
+      std::vector<Vec3> points = cps;
+      points.insert(points.end(), cen.begin(), cen.end());
+      const LinearSpline ls = linear_spline(grid, points, ll.axis_origin, ll.axis_y, normal, ll.options);
+      const Eigen::Index m = static_cast<Eigen::Index>(idx.size());
+      for (std::size_t g = 0; g < ll.nodes.size(); ++g) {
+        const Vec3 d = grid[g] - am.positions[ll.nodes[g]];
+        Eigen::Matrix<double, 3, 6> dof = Eigen::Matrix<double, 3, 6>::Zero();
+        dof.block<1, 3>(0, 0) = ls.normal.transpose();
+        dof.block<1, 3>(0, 3) = d.cross(ls.normal).transpose();
+        dof.block<1, 3>(1, 3) = ls.ex.transpose();
+        dof.block<1, 3>(2, 3) = ls.ey.transpose();
+        const Eigen::Index col = 6 * ll.nodes[g], gi = 3 * static_cast<Eigen::Index>(g);
+        for (Eigen::Index k = 0; k < m; ++k) {
+          const Eigen::RowVector3d G = ls.G.block(m + k, gi, 1, 3), Gc = ls.G.block(k, gi, 1, 3);
+          const Eigen::RowVector3d Gx = ls.dGdx.block(k, gi, 1, 3), Gy = ls.dGdy.block(k, gi, 1, 3);
+          rot.block(3 * idx[k], col, 3, 6) += (ls.ex * (Gy * dof) - ls.ey * (Gx * dof));
+          tra.block(3 * idx[k], col, 3, 6) += ls.normal * (G * dof);
+          trc.block(3 * idx[k], col, 3, 6) += ls.normal * (Gc * dof);
+        }
       }
       continue;
     }

@@ -23,6 +23,7 @@
 #include "flexstab/geometry/panel_set.hpp"
 #include "flexstab/structure/beam_assembly.hpp"
 #include "flexstab/structure/beam_model.hpp"
+#include "flexstab/structure/spline.hpp"
 
 namespace flexstab::structure {
 
@@ -59,12 +60,28 @@ struct PlateSplineLoading {
   int line = 0;             ///< input line, for errors
 };
 
+/// A surface carried by a linear (beam) spline through structural grids (NASTRAN SPLINE2,
+/// structure/spline.hpp linear_spline): the beam along `axis_y` (CID's y axis, projected
+/// onto the surface's mean plane) through `axis_origin`. Grids tied to node N by a rigid
+/// link sit at their own points and move as u(G) = u(N) + theta(N) x (G - N), theta(G) =
+/// theta(N).
+struct LinearSplineLoading {
+  std::string surface;
+  int side = +1;
+  std::vector<int> nodes;
+  std::vector<Vec3> points;  ///< one per node (empty: the nodes' positions)
+  Vec3 axis_origin = Vec3::Zero(), axis_y = Vec3::UnitY();
+  LinearSplineOptions options;  ///< DTOR, DTHX, DTHY (flexibilities in metres: SI)
+  int line = 0;
+};
+
 /// How the structure carries the lifting surfaces: every surface (and every YDUPLICATE
 /// image) by exactly one of these.
 struct SurfaceLoading {
   std::vector<AxisLoading> axes;
   std::vector<PlateSplineLoading> plates;
   std::vector<RigidAttachment> rigid;
+  std::vector<LinearSplineLoading> lines;
 };
 
 struct AeroStructureCoupling {
@@ -76,7 +93,7 @@ struct AeroStructureCoupling {
   /// normalwash, translation_incidence).
   Eigen::MatrixXd control_translation;
   /// What carries each panel: its index among the axis loadings, then the plate splines,
-  /// then the rigid attachments (SurfaceLoading's order).
+  /// the linear splines, the rigid attachments.
   std::vector<int> panel_axis;
   /// "surface: what carries it" for every surface, in panel-set order (for the report).
   std::vector<std::string> carried_by;

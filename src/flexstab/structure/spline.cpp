@@ -168,6 +168,96 @@ SurfaceSpline infinite_plate_spline(const std::vector<Vec3>& structural, const s
   return out;
 }
 
+LinearSpline linear_spline(const std::vector<Vec3>& structural, const std::vector<Vec3>& aero, const Vec3& origin,
+                           const Vec3& axis_y, const Vec3& normal, const LinearSplineOptions& o) {
+  const int N = static_cast<int>(structural.size());
+  if (N < 1) bad("linear spline structural points", "at least 1", "0");
+  if (aero.empty()) bad("linear spline aerodynamic points", "at least 1", "0");
+  require_finite(structural, "structural");
+  require_finite(aero, "aerodynamic");
+  if (!(o.dtor > 0.0)) bad("linear spline DTOR", "> 0", std::to_string(o.dtor));
+  LinearSpline out;
+  if (!(normal.norm() > 0.0) || !normal.allFinite()) bad("linear spline plane", "a nonzero normal", "zero");
+  const Vec3 n = normal.normalized();
+  const Vec3 yp = axis_y - n * n.dot(axis_y);
+  if (!(yp.norm() > 1e-6 * axis_y.norm())) bad("linear spline axis", "a y axis not normal to the panel", "normal to it");
+  out.normal = n;
+  out.ey = yp.normalized();
+  out.ex = out.ey.cross(n);
+  // Scaled coordinates (X = x / L, Y = y / L, L the grids' extent) keep the cubic and the
+  // constant columns of one size; deflections are scaled alike, slopes and twists are not.
+  std::vector<double> X(N), Y(N);
+  double L = 0.0;
+  for (int i = 0; i < N; ++i) {
+    X[i] = out.ex.dot(structural[i] - origin), Y[i] = out.ey.dot(structural[i] - origin);
+    for (int j = 0; j < i; ++j) L = std::max({L, std::abs(Y[i] - Y[j]), std::abs(X[i] - X[j])});
+  }
+  if (!(L > 0.0)) L = 1.0;
+  for (int i = 0; i < N; ++i) X[i] /= L, Y[i] /= L;
+  const bool slopes = o.dthx >= 0.0, twists = o.dthy >= 0.0;
+  const int nc = slopes ? N : 0, nt = twists ? N : 0, U = N + nc + nt + 3;
+  const int iC = N, iT = N + nc, ia0 = N + nc + nt, ia1 = ia0 + 1, ib0 = ia0 + 2;
+  const double dtor = o.dtor, fx = o.dthx / L, fy = o.dthy / L;
+  auto g = [](double r) { return std::abs(r) * r * r / 12.0; };
+  auto g1 = [](double r) { return r * std::abs(r) / 4.0; };
+  auto g2 = [](double r) { return std::abs(r) / 2.0; };
+  auto k = [dtor](double r) { return -0.5 * dtor * std::abs(r); };
+  auto k1 = [dtor](double r) { return r > 0.0 ? -0.5 * dtor : r < 0.0 ? 0.5 * dtor : 0.0; };
+  // Rows of w_b, w_b', theta, theta' at station y over the unknowns (F, C, T, a0, a1, b0).
+  auto rows = [&](double y, Eigen::RowVectorXd& wb, Eigen::RowVectorXd& wb1, Eigen::RowVectorXd& th,
+                  Eigen::RowVectorXd& th1) {
+    wb.setZero(U), wb1.setZero(U), th.setZero(U), th1.setZero(U);
+    for (int i = 0; i < N; ++i) {
+      const double r = y - Y[i];
+      wb(i) = g(r), wb1(i) = g1(r);
+      th(i) = -X[i] * k(r), th1(i) = -X[i] * k1(r);
+      if (slopes) wb(iC + i) = -g1(r), wb1(iC + i) = -g2(r);
+      if (twists) th(iT + i) = k(r), th1(iT + i) = k1(r);
+    }
+    wb(ia0) = 1.0, wb(ia1) = y, wb1(ia1) = 1.0, th(ib0) = 1.0;
+  };
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(U, U), B = Eigen::MatrixXd::Zero(U, 3 * N);
+  Eigen::RowVectorXd wb, wb1, th, th1;
+  for (int i = 0; i < N; ++i) {
+    rows(Y[i], wb, wb1, th, th1);
+    A.row(i) = wb - X[i] * th;  // the grid's deflection (scaled)
+    B(i, 3 * i) = 1.0 / L;
+    if (slopes) {
+      A.row(iC + i) = wb1, A(iC + i, iC + i) += fx;
+      B(iC + i, 3 * i + 1) = 1.0;
+    }
+    if (twists) {
+      A.row(iT + i) = th, A(iT + i, iT + i) += fy;
+      B(iT + i, 3 * i + 2) = 1.0;
+    }
+  }
+  // Equilibrium of the free beam.
+  for (int i = 0; i < N; ++i) {
+    A(ia0, i) = 1.0;
+    A(ia1, i) = Y[i];
+    A(ib0, i) = -X[i];
+    if (slopes) A(ia1, iC + i) = 1.0;
+    if (twists) A(ib0, iT + i) = 1.0;
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+  if (lu.rank() < U)
+    bad("linear spline grids",
+        "grids that determine the beam: two stations or more along the axis (or the slope attached with DTHX >= 0), "
+        "and at one station either one grid or the twist and slope not both rigidly attached twice",
+        std::to_string(N) + " grids, rank " + std::to_string(lu.rank()) + " of " + std::to_string(U));
+  const Eigen::MatrixXd Z = lu.solve(B);
+  const int M = static_cast<int>(aero.size());
+  out.G.resize(M, 3 * N), out.dGdx.resize(M, 3 * N), out.dGdy.resize(M, 3 * N);
+  for (int p = 0; p < M; ++p) {
+    const double x = out.ex.dot(aero[p] - origin) / L, y = out.ey.dot(aero[p] - origin) / L;
+    rows(y, wb, wb1, th, th1);
+    out.G.row(p) = L * ((wb - x * th) * Z);
+    out.dGdx.row(p) = -(th * Z);
+    out.dGdy.row(p) = (wb1 - x * th1) * Z;
+  }
+  return out;
+}
+
 Eigen::VectorXd surface_spline_loads(const SurfaceSpline& s, const Eigen::VectorXd& f) {
   if (f.size() != s.G.rows())
     bad("aerodynamic normal forces", std::to_string(s.G.rows()) + " values", std::to_string(f.size()));

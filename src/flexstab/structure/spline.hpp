@@ -78,6 +78,54 @@ SurfaceSpline infinite_plate_spline(const std::vector<Vec3>& structural, const s
 Eigen::VectorXd surface_spline_loads(const SurfaceSpline& s, const Eigen::VectorXd& aero_normal_forces);
 
 // ---------------------------------------------------------------------------------------
+// Linear spline (NASTRAN SPLINE2)
+// ---------------------------------------------------------------------------------------
+//
+// The beam spline of NASTRAN (QRG SPLINE2; MSC Nastran Aeroelastic Analysis User's Guide,
+// "Splining", the linear spline): a beam along the spline axis y' (CID's y axis projected
+// onto the panel's plane) with bending stiffness EI = 1 and torsional stiffness
+// GJ = 1 / DTOR, extending to infinity both ways and loaded only at the structural points,
+// so it is free-ended: beyond the outermost points the deflection is linear and the twist
+// constant. In the plane frame (ex', ey', n) with ex' = ey' x n, a point at (x', y') deflects
+//   w(x', y') = w_b(y') - x' theta(y'),
+//   w_b(y) = a0 + a1 y + sum_i F_i |y - y_i|^3 / 12 - sum_j C_j (y - y_j)|y - y_j| / 4,
+//   theta(y) = b0 - DTOR/2 (sum_k T_k |y - y_k| - sum_i x'_i F_i |y - y_i|),
+// the Green's functions of the free beam under the forces F_i at the grids (whose torque
+// about y' is -x'_i F_i), the couples C_j about ex' and the torques T_k about ey', with the
+// equilibrium of the whole: sum F = 0, sum F y + sum C = 0, sum T - sum x' F = 0. The
+// attachments: each grid's normal deflection (the spline passes through it: DZ = 0), its
+// rotation about ex' (the slope dw/dy') through the flexibility DTHX, its rotation about ey'
+// (the twist) through DTHY: w_b'(y_j) + DTHX C_j = theta_x',j and theta(y_k) + DTHY T_k =
+// theta_y',k; a negative DTHX or DTHY leaves that rotation unattached (QRG SPLINE2 remark:
+// infinite flexibility), 0 attaches it rigidly. With every rotation attached rigidly the
+// deflection between neighbouring stations is the cubic Hermite interpolant of their
+// deflections and slopes (the unloaded Euler beam) and the twist is linear: the flexstab
+// elastic axis' own kinematics (BeamInterpolation::Hermite).
+
+struct LinearSplineOptions {
+  double dtor = 1.0;  ///< EI/GJ of the spline beam (> 0)
+  /// Attachment flexibilities of the grids' rotations about ex' and ey', in the length
+  /// unit of the coordinates (EI = 1): < 0 not attached, 0 rigid, > 0 smoothing.
+  double dthx = 0.0, dthy = 0.0;
+};
+
+/// With each grid's DOFs d_g = (w_g, theta_x'g, theta_y'g) stacked (columns 3g, 3g+1, 3g+2;
+/// the columns of an unattached rotation are zero), the normal deflections at the
+/// aerodynamic points are G d and their slopes along ex' and ey' are dGdx d and dGdy d.
+struct LinearSpline {
+  Eigen::MatrixXd G, dGdx, dGdy;  ///< aero points x 3 structural points
+  Vec3 ex = Vec3::UnitX(), ey = Vec3::UnitY(), normal = Vec3::UnitZ();  ///< the plane frame
+};
+
+/// Builds the linear spline: `axis_origin` and `axis_y` (CID's origin and y axis), `normal`
+/// the panel plane's normal. InputError: no structural or aerodynamic point, non-finite
+/// coordinates, an axis normal to the plane, DTOR <= 0, grids that do not determine the
+/// beam (e.g. all at one station along the axis with their slopes unattached, or rigidly
+/// attached slopes that differ at one station).
+LinearSpline linear_spline(const std::vector<Vec3>& structural, const std::vector<Vec3>& aero, const Vec3& axis_origin,
+                           const Vec3& axis_y, const Vec3& normal, const LinearSplineOptions& options = {});
+
+// ---------------------------------------------------------------------------------------
 // Beam spline
 // ---------------------------------------------------------------------------------------
 
