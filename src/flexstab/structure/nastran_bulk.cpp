@@ -259,7 +259,7 @@ struct Deck {
   std::vector<std::string> order;  // first appearance of unsupported names
   double wtmass = 1.0;
   bool pbeam_shear = false, pbar_shear = false, pbeam_warping = false;
-  std::set<int> element_ids;
+  std::set<int> element_ids, mass_ids;
   BulkAero aero;
 };
 
@@ -272,10 +272,14 @@ void unique_id(const Card& c, const Map& m, int id, const std::string& what) {
   if (m.count(id)) c.fail(0, "ID", "a unique " + what + " id", std::to_string(id) + " defined twice");
 }
 
-// Field 1 (EID) of an element card: an id no other element (bar, beam, mass, rigid) has.
-int element_id(Deck& d, const Card& c) {
+// Field 1 (EID) of an element card: an id no other element of its family has. Masses
+// (CONM2) have their own ids: NX Nastran runs decks whose CONM2 and RBAR share ids (the
+// HA200AD/aerobeam FSW example: CONM2 111 on the grid of RBAR 111), so only bars, beams
+// and rigid elements share one id space.
+int element_id(Deck& d, const Card& c, bool mass = false) {
   const int eid = c.integer(0, "EID");
-  if (!d.element_ids.insert(eid).second) c.fail(0, "EID", "a unique element id", std::to_string(eid) + " twice");
+  if (!(mass ? d.mass_ids : d.element_ids).insert(eid).second)
+    c.fail(0, "EID", mass ? "a unique mass element id" : "a unique element id", std::to_string(eid) + " twice");
   return eid;
 }
 
@@ -476,7 +480,7 @@ void read_card(Deck& d, const Card& c) {
     slot = o;
   } else if (n == "CONM2") {
     Conm2 m;
-    m.eid = element_id(d, c);
+    m.eid = element_id(d, c, true);
     m.g = c.integer(1, "G");
     m.cid = c.integer(2, "CID", 0);
     if (m.cid < -1) c.fail(2, "CID", ">= -1", std::to_string(m.cid));
