@@ -80,7 +80,7 @@ void add_run_command(CLI::App& app, Action& action) {
         report += "\n";
         if (!ca.columns.empty()) {
           j["sdss"] = io::sdss_json(ca.header, ca.columns, ca.elastic);
-          report += io::sdss_table(ca.header, ca.columns, ca.elastic);
+          report += io::sdss_table(ca.header, ca.columns, ca.elastic, c.output_units);
           if (ca.residual_elastic) {
             j["sdss"]["residual_elastic"] = io::residual_elastic_json(*ca.residual_elastic);
             report += io::residual_elastic_table(*ca.residual_elastic, ca.columns);
@@ -122,7 +122,8 @@ void add_run_command(CLI::App& app, Action& action) {
           [&](const std::string& tmp) { io::verify_case_results(tmp, names, flex != nullptr); });
       if (flex) {
         io::write_structure_xdmf((dir / "structure.xdmf").string(), "results.h5", flex->assembled, flex->modes);
-        report = io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp) + "\n" + report;
+        report = io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp, c.output_units) +
+                 "\n" + report;
       }
       summary = nlohmann::json{{"flexstab_version", core::program_version()},
                                {"input_fingerprint", c.fingerprint},

@@ -14,6 +14,7 @@ structure:
   dynamics: {modes: 4, damping: 0.02}   # residual-elastic roots: 4 elastic modes, 2% damped
 output:
   directory: results-sol144
+  units: case        # report.txt in the case's in-lbf (results.h5 and summary.json stay SI)
 conditions:
   - name: cruise
     mach: 0.45

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/scratch.hpp"
@@ -226,6 +227,17 @@ TEST(RunCommand, TheShippedSol144DeckRunsAsItIs) {
   EXPECT_EQ(file["conditions"][0]["sdss"]["residual_elastic"]["retained_modes"].size(), 4u);
   EXPECT_EQ(r.output.find("junction"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("nan"), std::string::npos);
+  // The deck's own TRIM 1 (level flight at q = 1.44 psi), trimmed in every column; the
+  // report in the case's units (output.units: case): q in psi as the TRIM gives it, the
+  // mass in lbf s^2/in (WTMASS times the deck's pounds).
+  const auto& trim1 = file["conditions"][2];
+  EXPECT_EQ(trim1["name"], "TRIM 1");
+  for (const auto& c : trim1["sdss"]["columns"]) EXPECT_EQ(c["trim"], "option 1");
+  std::ifstream rep(dir / "results-sol144" / "report.txt");
+  const std::string report(std::istreambuf_iterator<char>(rep), {});
+  EXPECT_NE(report.find("q 1.44 psi"), std::string::npos);
+  EXPECT_NE(report.find(fmt::format("mass {:.6g} lbf s^2/in", lb * 0.0025900791)), std::string::npos);
+  EXPECT_EQ(report.find(" Pa"), std::string::npos);
 }
 
 TEST(RunCommand, FlexibleTransportGivesTrimmedRigidAndStaticElasticColumns) {

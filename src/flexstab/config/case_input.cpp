@@ -634,7 +634,15 @@ CaseInput read_case(const std::string& path) {
   c.output_directory = base.string();
   if (top.has("output")) {
     const Node o = top["output"];
-    o.only({"directory", "file"});
+    o.only({"directory", "file", "units"});
+    if (o.has("units")) {
+      const std::string name = o["units"].text();
+      try {
+        c.output_units = name == "case" ? c.units : core::unit_system(name);
+      } catch (const std::invalid_argument&) {
+        o["units"].fail(std::string("case or one of ") + core::unit_system_names(), o["units"].found());
+      }
+    }
     if (o.has("directory")) {
       c.output_directory = (base / o["directory"].text()).string();
       // A results folder outside the case's own folder is allowed, but said: a typo in a

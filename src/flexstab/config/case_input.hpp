@@ -100,6 +100,10 @@ struct CaseInput {
   std::vector<ConditionInput> conditions;
   std::string output_directory;  ///< resolved against the case file's folder
   std::string sweep_file;        ///< output.file for sweeps (default sweep.h5), resolved
+  /// output.units: the units of report.txt's dimensional figures (SI by default; `case`:
+  /// the case's units). results.h5, sweep.h5 and summary.json stay SI, their fields named
+  /// or attributed with their units.
+  core::UnitSystem output_units;
   bool is_sweep = false;         ///< conditions came from a `sweep:` grid
   /// Accepted but suspicious input, one sentence each with file and line (the drivers print
   /// them): |alpha| or |beta| beyond kLinearTheoryAngleDeg, an output directory outside the

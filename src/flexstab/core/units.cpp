@@ -19,6 +19,12 @@ UnitSystem unit_system(const std::string& name) {
   throw std::invalid_argument("unknown unit system '" + name + "'");
 }
 
+UnitLabels unit_labels(const UnitSystem& u) {
+  if (u.name == "ft-slug") return {"ft", "slug", "lbf", "lbf/ft^2", "slug/ft^3", "ft/s", "slug ft^2"};
+  if (u.name == "in-lbf") return {"in", "lbf s^2/in", "lbf", "psi", "lbf s^2/in^4", "in/s", "lbf s^2 in"};
+  return {"m", "kg", "N", "Pa", "kg/m^3", "m/s", "kg m^2"};
+}
+
 const char* unit_system_names() { return "SI, ft-slug, in-lbf"; }
 
 }  // namespace flexstab::core

@@ -29,6 +29,12 @@ struct UnitSystem {
   double speed() const { return length; }                           ///< per second
 };
 
+/// The printed names of a unit system's units (report labels).
+struct UnitLabels {
+  std::string length, mass, force, pressure, density, speed, inertia;
+};
+UnitLabels unit_labels(const UnitSystem& u);
+
 /// "SI" (m, kg, N), "ft-slug" (ft, slug, lbf) or "in-lbf" (in, lbf s^2/in, lbf);
 /// std::invalid_argument for any other name.
 UnitSystem unit_system(const std::string& name);

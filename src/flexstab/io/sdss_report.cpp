@@ -21,7 +21,9 @@ std::string cell(const std::optional<double>& v, const std::string& what, double
   return v ? fmt::format(" {:>14.6f}", finite(*v * scale, what)) : fmt::format(" {:>14}", "-");
 }
 
-std::string q_text(double q) { return std::isfinite(q) ? fmt::format("{:.6g} Pa", q) : "none"; }
+std::string q_text(double q, const core::UnitSystem& u) {
+  return std::isfinite(q) ? fmt::format("{:.6g} {}", q / u.pressure(), core::unit_labels(u).pressure) : "none";
+}
 
 nlohmann::json opt(const std::optional<double>& v, const std::string& what, double scale = 1.0) {
   return v ? nlohmann::json(finite(*v * scale, what)) : nlohmann::json(nullptr);
@@ -30,17 +32,18 @@ nlohmann::json opt(const std::optional<double>& v, const std::string& what, doub
 }  // namespace
 
 std::string structure_table(const std::string& source, const structure::AssembledModel& a,
-                            const structure::NormalModes& modes, int clamp) {
+                            const structure::NormalModes& modes, int clamp, const core::UnitSystem& u) {
   const structure::MassProperties mp = structure::mass_properties(a);
+  const core::UnitLabels L = core::unit_labels(u);
   std::string s = "=== structure ===   " + source + "\n";
-  s += fmt::format("  nodes {}   model DOFs {}   fixed-free clamp at node {} ({:.4g}, {:.4g}, {:.4g}) m\n",
-                   a.positions.size(), a.dof_count(), clamp, a.positions[clamp].x(), a.positions[clamp].y(),
-                   a.positions[clamp].z());
-  s += fmt::format("  mass {:.6g} kg   c.g. ({:.6g}, {:.6g}, {:.6g}) m (geometry axes)\n", finite(mp.mass, "mass"),
-                   mp.cg.x(), mp.cg.y(), mp.cg.z());
-  s += "  inertia about the c.g., kg m^2 (J_xy = -int x y dm):\n";
-  for (int r = 0; r < 3; ++r)
-    s += fmt::format("    {:14.6g} {:14.6g} {:14.6g}\n", mp.inertia(r, 0), mp.inertia(r, 1), mp.inertia(r, 2));
+  const Eigen::Vector3d at = a.positions[clamp] / u.length, cg = mp.cg / u.length;
+  s += fmt::format("  nodes {}   model DOFs {}   fixed-free clamp at node {} ({:.4g}, {:.4g}, {:.4g}) {}\n",
+                   a.positions.size(), a.dof_count(), clamp, at.x(), at.y(), at.z(), L.length);
+  s += fmt::format("  mass {:.6g} {}   c.g. ({:.6g}, {:.6g}, {:.6g}) {} (geometry axes)\n", finite(mp.mass, "mass") / u.mass,
+                   L.mass, cg.x(), cg.y(), cg.z(), L.length);
+  s += "  inertia about the c.g., " + L.inertia + " (J_xy = -int x y dm):\n";
+  const Eigen::Matrix3d J = mp.inertia / u.inertia();
+  for (int r = 0; r < 3; ++r) s += fmt::format("    {:14.6g} {:14.6g} {:14.6g}\n", J(r, 0), J(r, 1), J(r, 2));
   s += fmt::format("  free-free modes: {} rigid, {} elastic (mass-normalised)\n", modes.rigid_count, modes.elastic_count());
   s += fmt::format("  {:>6} {:>14} {:>14}\n", "mode", "Hz", "rad/s");
   const Eigen::VectorXd hz = modes.hertz();
@@ -73,16 +76,18 @@ nlohmann::json structure_json(const std::string& source, const structure::Assemb
 }
 
 std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& cols,
-                       const std::optional<analysis::ElasticSummary>& el) {
+                       const std::optional<analysis::ElasticSummary>& el, const core::UnitSystem& u) {
+  const core::UnitLabels L = core::unit_labels(u);
   std::string s;
   s += fmt::format("=== condition {} ===   {}\n", h.name, h.title);
   s += fmt::format("  Mach {:.4f}", h.mach);
-  if (h.altitude) s += fmt::format("   altitude {:.1f} m", *h.altitude);
-  if (h.density) s += fmt::format("   density {:.6g} kg/m^3", *h.density);
-  if (h.speed) s += fmt::format("   V {:.3f} m/s", *h.speed);
-  if (h.dynamic_pressure > 0) s += fmt::format("   q {:.6g} Pa", h.dynamic_pressure);
+  if (h.altitude) s += fmt::format("   altitude {:.1f} {}", *h.altitude / u.length, L.length);
+  if (h.density) s += fmt::format("   density {:.6g} {}", *h.density / u.density(), L.density);
+  if (h.speed) s += fmt::format("   V {:.3f} {}", *h.speed / u.speed(), L.speed);
+  if (h.dynamic_pressure > 0) s += fmt::format("   q {:.6g} {}", h.dynamic_pressure / u.pressure(), L.pressure);
   s += "\n";
-  if (h.mass) s += fmt::format("  mass {:.6g} kg   weight {:.6g} N\n", *h.mass, *h.mass * 9.80665);
+  if (h.mass)
+    s += fmt::format("  mass {:.6g} {}   weight {:.6g} {}\n", *h.mass / u.mass, L.mass, *h.mass * 9.80665 / u.force, L.force);
   if (h.moment_reference == h.cg_reference)
     s += fmt::format("  moments about ({:.5g}, {:.5g}, {:.5g}) (geometry units; the c.g. when a mass model is given)\n",
                      h.moment_reference[0], h.moment_reference[1], h.moment_reference[2]);
@@ -93,9 +98,9 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
                      h.cg_reference[1], h.cg_reference[2]);
   if (el) {
     s += fmt::format("  divergence dynamic pressure: free-free {}, fixed-free {} (clamp at node {})\n",
-                     q_text(el->divergence_free_free), q_text(el->divergence_fixed_free), el->clamp_node);
-    s += fmt::format("  free-free deflection: largest translation {:.6g} m, largest rotation {:.6g} deg\n",
-                     el->max_deflection, el->max_twist * kDegPerRad);
+                     q_text(el->divergence_free_free, u), q_text(el->divergence_fixed_free, u), el->clamp_node);
+    s += fmt::format("  free-free deflection: largest translation {:.6g} {}, largest rotation {:.6g} deg\n",
+                     el->max_deflection / u.length, L.length, el->max_twist * kDegPerRad);
     std::string list;
     for (const auto& n : el->carried_by) list += (list.empty() ? "" : "; ") + n;
     if (!list.empty()) s += "  surfaces carried by: " + list + "\n";
@@ -134,8 +139,8 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
                                    std::abs(c.trim->roll_residual), std::abs(c.trim->yaw_residual)});
     return cell(worst, "residual");
   });
-  row("thrust required, N", [](const analysis::ColumnResult& c) {
-    return c.trim ? cell(c.trim->thrust, "thrust") : cell(std::nullopt, "");
+  row("thrust required, " + L.force, [&u](const analysis::ColumnResult& c) {
+    return c.trim ? cell(c.trim->thrust, "thrust", 1.0 / u.force) : cell(std::nullopt, "");
   });
   row("neutral point x", [](const analysis::ColumnResult& c) { return cell(c.statics.neutral_point, "x_np"); });
   row("static margin", [](const analysis::ColumnResult& c) { return cell(c.statics.static_margin, "static margin"); });
@@ -143,8 +148,9 @@ std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<ana
   row("manoeuvre margin", [](const analysis::ColumnResult& c) { return cell(c.statics.maneuver_margin, "h_m - h"); });
   row("elevator per g, deg", [](const analysis::ColumnResult& c) { return cell(c.statics.elevator_per_g, "d/g", kDegPerRad); });
   row("alpha per g, deg", [](const analysis::ColumnResult& c) { return cell(c.statics.alpha_per_g, "a/g", kDegPerRad); });
-  row("elevator per V, deg s/m", [](const analysis::ColumnResult& c) {
-    return cell(c.statics.elevator_per_speed, "d/V", kDegPerRad);
+  // d(delta)/dV per (m/s) -> per (the unit's speed): times metres per speed unit.
+  row("elevator per V, deg s/" + L.length, [&u](const analysis::ColumnResult& c) {
+    return cell(c.statics.elevator_per_speed, "d/V", kDegPerRad * u.speed());
   });
   // Table 6: derivatives, per radian, side by side; first the zero-angle terms of each
   // column's (linear) airplane: alpha = beta = rates = controls = 0 at the same q (the

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flexstab/analysis/flight_analysis.hpp"
+#include "flexstab/core/units.hpp"
 #include "flexstab/structure/beam_assembly.hpp"
 #include "flexstab/structure/normal_modes.hpp"
 
@@ -18,13 +19,14 @@ namespace flexstab::io {
 /// The structure's summary (FLEXSTAB's ISIC/NM printout): source, nodes and DOFs, total
 /// mass, c.g. and inertia tensor about it, the free-free and fixed-free flexibility sizes,
 /// and the vibration modes in Hz and rad/s.
+/// `units`: the units of the printed figures (output.units; SI by default), each labelled.
 std::string structure_table(const std::string& source, const structure::AssembledModel& model,
-                            const structure::NormalModes& modes, int clamp_node);
+                            const structure::NormalModes& modes, int clamp_node, const core::UnitSystem& units = {});
 nlohmann::json structure_json(const std::string& source, const structure::AssembledModel& model,
                               const structure::NormalModes& modes, int clamp_node);
 
 std::string sdss_table(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& columns,
-                       const std::optional<analysis::ElasticSummary>& elastic);
+                       const std::optional<analysis::ElasticSummary>& elastic, const core::UnitSystem& units = {});
 
 nlohmann::json sdss_json(const analysis::ConditionHeader& h, const std::vector<analysis::ColumnResult>& columns,
                          const std::optional<analysis::ElasticSummary>& elastic);
