@@ -83,6 +83,20 @@ std::string expect_input_error(const std::string& name, const std::string& geome
   return "";
 }
 
+// The error of a case that reads but cannot be coupled (the splines meet the panels when
+// the first condition is solved).
+std::string expect_run_error(const std::string& name, const std::string& geometry, const std::string& rest) {
+  try {
+    const auto c = write_case(name, geometry, rest);
+    pipeline::CasePipeline p(c, nullptr);
+    p.analyse(c.conditions.front());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no input error for " << name;
+  return "";
+}
+
 }  // namespace
 
 TEST(NastranGeometry, Caero1PanelsAreTheAvlFilesPanelsAndGiveItsDerivatives) {
@@ -270,9 +284,16 @@ TEST(NastranGeometry, BadCrossReferencesAreOneClearErrorEach) {
   m = error_of("set_grid", sol144_deck("SPLINE1,5001,1001,1001,1032,7001\nSET1,7001,111,112,999\n"));
   EXPECT_NE(m.find("SET1 7001 G"), std::string::npos) << m;
   EXPECT_NE(m.find("999"), std::string::npos) << m;
-  // Part of a panel only.
-  m = error_of("part", sol144_deck("SPLINE1,5001,1001,1001,1010,7001\nSET1,7001,111,112,211\n"));
-  EXPECT_NE(m.find("a spline over part of a panel is not read"), std::string::npos) << m;
+  // Part of a panel only: the other boxes' loads would reach nothing.
+  std::ofstream(dir() / "part.bdf") << sol144_deck("SPLINE1,5001,1001,1001,1010,7001\nSET1,7001,111,112,211\n");
+  m = expect_run_error("part.yaml", "{nastran: part.bdf}", "structure:\n  nastran: part.bdf\n  clamp: {grid: 3}\n" + cond);
+  EXPECT_NE(m.find("splines of 'CAERO1 1001' (a plate spline (line "), std::string::npos) << m;
+  EXPECT_NE(m.find("expected every box of the panel in a spline's BOX1..BOX2"),
+            std::string::npos) << m;
+  // BOX2 not the far corner of a rectangular array (strip 2 chord 0 before strip 0 chord 3).
+  m = error_of("corner", sol144_deck("SPLINE1,5001,1001,1004,1009,7001\nSET1,7001,111,112,211\n"));
+  EXPECT_NE(m.find("SPLINE1 5001 BOX1 BOX2: expected BOX1 the first and BOX2 the last box of a rectangular array"),
+            std::string::npos) << m;
   // A CAERO1 without its PAERO1.
   std::ofstream(dir() / "no_paero.bdf") << "CAERO1,1001,7,,8,4,,,1\n,3.0,0.0,0.0,1.2,3.5,8.0,0.2,1.2\nAEROS,,,1.2,16.0,9.6,1\n";
   m = expect_input_error("no_paero.yaml", "{nastran: no_paero.bdf}", cond);
@@ -417,14 +438,48 @@ SET1,7001,111,112,113,114,115,211
   std::string part = spline2;
   part.replace(part.find("1001,1032"), 9, "1001,1010");
   std::ofstream(dir() / "s2_part.bdf") << sol144_deck(part);
-  std::string m = expect_input_error("s2_part.yaml", "{nastran: s2_part.bdf}",
-                                     "structure:\n  nastran: s2_part.bdf\n  clamp: {grid: 3}\n" + cond);
-  EXPECT_NE(m.find("SPLINE2 5001 ID1 ID2"), std::string::npos) << m;
-  EXPECT_NE(m.find("a spline over part of a panel is not read"), std::string::npos) << m;
+  std::string m = expect_run_error("s2_part.yaml", "{nastran: s2_part.bdf}",
+                                   "structure:\n  nastran: s2_part.bdf\n  clamp: {grid: 3}\n" + cond);
+  EXPECT_NE(m.find("expected every box of the panel in a spline's BOX1..BOX2"), std::string::npos) << m;
   std::string none = spline2;
   none.replace(none.find("5001,1001,1001"), 14, "5001,1009,1009");
   std::ofstream(dir() / "s2_none.bdf") << sol144_deck(none);
   m = expect_input_error("s2_none.yaml", "{nastran: s2_none.bdf}",
                          "structure:\n  nastran: s2_none.bdf\n  clamp: {grid: 3}\n" + cond);
   EXPECT_NE(m.find("SPLINE2 5001 CAERO: expected a CAERO1 id, found 1009"), std::string::npos) << m;
+}
+
+// Several splines on one CAERO1 (QRG SPLINE1: BOX1..BOX2 a rectangular array of its boxes):
+// the wing's inner four strips and its outer four on two SPLINE1s through the same grids
+// are the one spline over the whole panel (the plate through the same grids, evaluated on
+// two sets of points): every derivative of every column to 1e-10. Overlapping arrays are
+// refused.
+TEST(NastranGeometry, SplinesOverPartsOfAPanelShareIt) {
+  // Arrange: CAERO1 1001 has 8 strips of 4 boxes: strips 0-3 are boxes 1001-1016.
+  const char* grids = "SET1,7001,111,112,113,114,115,211\n,212,213,214,215\n";
+  std::ofstream(dir() / "parts.bdf") << sol144_deck(std::string("SPLINE1,5001,1001,1001,1016,7001\n"
+                                                                "SPLINE1,5002,1001,1017,1032,7001\n") + grids);
+  std::ofstream(dir() / "whole.bdf") << sol144_deck(kSpline);
+  const std::string cond = "conditions:\n  - {name: c, mach: 0.3, alpha: 2.0, altitude: 3000}\n";
+  const auto a = write_case("parts.yaml", "{nastran: parts.bdf}", "structure:\n  nastran: parts.bdf\n  clamp: {grid: 3}\n" + cond);
+  const auto b = write_case("whole.yaml", "{nastran: whole.bdf}", "structure:\n  nastran: whole.bdf\n  clamp: {grid: 3}\n" + cond);
+  // Act
+  pipeline::CasePipeline pa(a, nullptr), pb(b, nullptr);
+  const auto ra = pa.analyse(a.conditions.front()), rb = pb.analyse(b.conditions.front());
+  // Assert
+  ASSERT_EQ(a.structure->loading.plates.size(), 4u);  // two splines and their images
+  ASSERT_EQ(ra.columns.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Eigen::MatrixXd& x = ra.columns[k].stability.derivatives.value;
+    const Eigen::MatrixXd& y = rb.columns[k].stability.derivatives.value;
+    EXPECT_LT((x - y).cwiseAbs().maxCoeff(), 1e-10 * y.cwiseAbs().maxCoeff()) << ra.columns[k].name;
+  }
+  ASSERT_TRUE(ra.elastic.has_value());
+  EXPECT_NE(ra.elastic->carried_by.at(0).find(" + "), std::string::npos) << ra.elastic->carried_by.at(0);
+  // Overlapping arrays: strips 0-3 and 2-7.
+  std::ofstream(dir() / "overlap.bdf") << sol144_deck(std::string("SPLINE1,5001,1001,1001,1016,7001\n"
+                                                                  "SPLINE1,5002,1001,1009,1032,7001\n") + grids);
+  const std::string m = expect_run_error("overlap.yaml", "{nastran: overlap.bdf}",
+                                         "structure:\n  nastran: overlap.bdf\n  clamp: {grid: 3}\n" + cond);
+  EXPECT_NE(m.find("expected box arrays that do not overlap"), std::string::npos) << m;
 }

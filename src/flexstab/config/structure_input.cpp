@@ -332,6 +332,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     q.side = -1;
     for (auto& nd : q.nodes) nd = image_of[static_cast<std::size_t>(nd)];
     for (auto& x : q.points) x = reflect(x);
+    if (q.region) q.region = q.region->mirrored();
     out.loading.plates.push_back(q);
   };
   if (top.has("splines")) {
@@ -363,18 +364,31 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     // The deck's SPLINE1 cards: each an infinite plate spline through its SET1 grids over
     // the boxes of one CAERO1 (config/nastran_geometry names its surface).
     const auto& aero = deck->aero;
+    // A spline's boxes BOX1..BOX2: the rectangular array with those corners (QRG SPLINE1,
+    // boxes numbered chordwise first); the whole panel needs no region.
+    auto box_region = [&](const structure::BulkAero& a, const structure::BulkCaero1& c, int b1, int b2,
+                          const std::string& who, int line) -> std::optional<structure::PanelRegion> {
+      const std::vector<double> span = a.span_divisions(c, deck_path), chord = a.chord_divisions(c, deck_path);
+      const int nc = static_cast<int>(chord.size()) - 1, ns = static_cast<int>(span.size()) - 1;
+      if (b1 == c.eid && b2 == c.eid + nc * ns - 1) return std::nullopt;
+      const int i0 = (b1 - c.eid) / nc, j0 = (b1 - c.eid) % nc, i1 = (b2 - c.eid) / nc, j1 = (b2 - c.eid) % nc;
+      if (i1 < i0 || j1 < j0)
+        throw InputError(deck_path, line, who,
+                         "BOX1 the first and BOX2 the last box of a rectangular array of the panel's boxes (QRG SPLINE1)",
+                         std::to_string(b1) + " .. " + std::to_string(b2));
+      structure::PanelRegion r;
+      r.p1 = c.p1 * deck_length, r.p4 = c.p4 * deck_length;
+      r.x12 = c.x12 * deck_length, r.x43 = c.x43 * deck_length;
+      r.s0 = span[static_cast<std::size_t>(i0)], r.s1 = span[static_cast<std::size_t>(i1) + 1];
+      r.c0 = chord[static_cast<std::size_t>(j0)], r.c1 = chord[static_cast<std::size_t>(j1) + 1];
+      return r;
+    };
     for (const auto& s1 : aero.spline1) {
       const auto& c = aero.caero1.at(s1.caero);
-      const int boxes = static_cast<int>((aero.span_divisions(c, deck_path).size() - 1) *
-                                         (aero.chord_divisions(c, deck_path).size() - 1));
-      if (s1.box1 != c.eid || s1.box2 != c.eid + boxes - 1)
-        throw InputError(deck_path, s1.line, "SPLINE1 " + std::to_string(s1.eid) + " BOX1 BOX2",
-                         "every box of CAERO1 " + std::to_string(c.eid) + " (" + std::to_string(c.eid) + " .. " +
-                             std::to_string(c.eid + boxes - 1) + "; a spline over part of a panel is not read)",
-                         std::to_string(s1.box1) + " .. " + std::to_string(s1.box2));
       structure::PlateSplineLoading p;
       p.surface = caero1_surface_name(c.eid);
       p.line = s1.line;
+      p.region = box_region(aero, c, s1.box1, s1.box2, "SPLINE1 " + std::to_string(s1.eid) + " BOX1 BOX2", s1.line);
       for (const int id : aero.set1.at(s1.setg)) {
         const auto it = deck->grids.find(id);
         const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
@@ -392,16 +406,10 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
     // boxes of one CAERO1, along CID's y axis (structure/spline.hpp linear_spline).
     for (const auto& s2 : aero.spline2) {
       const auto& c = aero.caero1.at(s2.caero);
-      const int boxes = static_cast<int>((aero.span_divisions(c, deck_path).size() - 1) *
-                                         (aero.chord_divisions(c, deck_path).size() - 1));
-      if (s2.box1 != c.eid || s2.box2 != c.eid + boxes - 1)
-        throw InputError(deck_path, s2.line, "SPLINE2 " + std::to_string(s2.eid) + " ID1 ID2",
-                         "every box of CAERO1 " + std::to_string(c.eid) + " (" + std::to_string(c.eid) + " .. " +
-                             std::to_string(c.eid + boxes - 1) + "; a spline over part of a panel is not read)",
-                         std::to_string(s2.box1) + " .. " + std::to_string(s2.box2));
       structure::LinearSplineLoading l;
       l.surface = caero1_surface_name(c.eid);
       l.line = s2.line;
+      l.region = box_region(aero, c, s2.box1, s2.box2, "SPLINE2 " + std::to_string(s2.eid) + " ID1 ID2", s2.line);
       for (const int id : aero.set1.at(s2.setg)) {
         const auto it = deck->grids.find(id);
         const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
@@ -426,6 +434,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
         for (auto& x : q.points) x = reflect(x);
         q.axis_origin = reflect(q.axis_origin);
         q.axis_y = reflect(q.axis_y);
+        if (q.region) q.region = q.region->mirrored();
         out.loading.lines.push_back(q);
       }
     }

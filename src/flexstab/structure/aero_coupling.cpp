@@ -19,6 +19,23 @@ int find_surface(const geometry::PanelSet& ps, const std::string& name, int side
 
 }  // namespace
 
+bool PanelRegion::contains(const Vec3& P) const {
+  // Span fraction along p1 -> p4 in the y-z plane (CAERO1's span), then the chord fraction
+  // from the leading edge at that station.
+  const Eigen::Vector2d d(p4.y() - p1.y(), p4.z() - p1.z()), r(P.y() - p1.y(), P.z() - p1.z());
+  const double t = r.dot(d) / d.squaredNorm();
+  const double xle = p1.x() + t * (p4.x() - p1.x()), chord = x12 + t * (x43 - x12);
+  const double c = chord > 0 ? (P.x() - xle) / chord : 0.0;
+  const double e = 1e-9;
+  return t >= s0 - e && t <= s1 + e && c >= c0 - e && c <= c1 + e;
+}
+
+PanelRegion PanelRegion::mirrored() const {
+  PanelRegion m = *this;
+  m.p1.y() = -p1.y(), m.p4.y() = -p4.y();
+  return m;
+}
+
 AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const AssembledModel& am,
                              const BeamModel* axes, const SurfaceLoading& loading) {
   for (const auto& l : loading.axes)
@@ -35,23 +52,36 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
   for (const auto& p : loading.plates) carrier.push_back("a plate spline (line " + std::to_string(p.line) + ")");
   for (const auto& p : loading.lines) carrier.push_back("a linear spline (line " + std::to_string(p.line) + ")");
   for (const auto& r : loading.rigid) carrier.push_back("node " + std::to_string(r.node) + " (rigid)");
+  // A carrier takes a whole surface, or (a spline with a PanelRegion) the panels of part of
+  // it; a surface is either whole on one carrier or shared by regions only.
   std::vector<int> carrier_of_surface(ps.surfaces.size(), -1);
+  std::vector<std::vector<int>> regions_of_surface(ps.surfaces.size());
+  std::vector<const PanelRegion*> region_of(carrier.size(), nullptr);
   auto claim_one = [&](int c, const std::string& what, const std::string& surface, int side, int line) {
     const int s = find_surface(ps, surface, side);
     if (s < 0)
       throw InputError("structure", line, what + " surface",
                        side < 0 ? "a surface with YDUPLICATE (the spline carries its image)" : "a surface of the geometry",
                        "'" + surface + "'");
-    if (carrier_of_surface[s] >= 0)
+    const bool part = region_of[static_cast<std::size_t>(c)] != nullptr;
+    const int other = carrier_of_surface[s] >= 0 ? carrier_of_surface[s]
+                      : (!part && !regions_of_surface[s].empty()) ? regions_of_surface[s].front() : -1;
+    if (other >= 0)
       throw InputError("structure", line, what + " surface", "a surface nothing else carries",
-                       "'" + ps.surfaces[s].name + "' (also on " + carrier[carrier_of_surface[s]] + ")");
-    carrier_of_surface[s] = c;
+                       "'" + ps.surfaces[s].name + "' (also on " + carrier[other] + ")");
+    if (part) regions_of_surface[s].push_back(c);
+    else carrier_of_surface[s] = c;
   };
   auto claim = [&](int c, const std::string& what, const std::string& surface, int side, int line) {
     if (side != 0) return claim_one(c, what, surface, side, line);
     claim_one(c, what, surface, +1, line);
     if (find_surface(ps, surface, -1) >= 0) claim_one(c, what, surface, -1, line);
   };
+  {
+    std::size_t k = loading.axes.size();
+    for (const auto& p : loading.plates) region_of[k++] = p.region ? &*p.region : nullptr;
+    for (const auto& p : loading.lines) region_of[k++] = p.region ? &*p.region : nullptr;
+  }
   int c = 0;
   for (const auto& l : loading.axes) {
     claim(c, carrier[static_cast<std::size_t>(c)], l.surface, l.side, l.line);
@@ -62,7 +92,8 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
   for (const auto& r : loading.rigid) claim(c++, "attach", r.surface, r.side, r.line);
   std::string loose;
   for (std::size_t s = 0; s < ps.surfaces.size(); ++s)
-    if (carrier_of_surface[s] < 0) loose += (loose.empty() ? "'" : ", '") + ps.surfaces[s].name + "'";
+    if (carrier_of_surface[s] < 0 && regions_of_surface[s].empty())
+      loose += (loose.empty() ? "'" : ", '") + ps.surfaces[s].name + "'";
   if (!loose.empty())
     throw InputError("structure", 0, "surfaces",
                      "every lifting surface carried by the structure: an axis' surface, a plate spline, or attach: "
@@ -75,13 +106,38 @@ AeroStructureCoupling couple(const geometry::PanelSet& ps, double scale, const A
                   trc = Eigen::MatrixXd::Zero(3 * n, full);
   AeroStructureCoupling out;
   out.panel_axis.assign(ps.size(), -1);
-  for (std::size_t s = 0; s < ps.surfaces.size(); ++s)
-    out.carried_by.push_back(ps.surfaces[s].name + ": " + carrier[carrier_of_surface[s]]);
+  for (std::size_t s = 0; s < ps.surfaces.size(); ++s) {
+    std::string by = carrier_of_surface[s] >= 0 ? carrier[carrier_of_surface[s]] : "";
+    for (const int r : regions_of_surface[s]) by += (by.empty() ? "" : " + ") + carrier[static_cast<std::size_t>(r)];
+    out.carried_by.push_back(ps.surfaces[s].name + ": " + by);
+  }
   std::vector<std::vector<Eigen::Index>> members(carrier.size());
   for (Eigen::Index i = 0; i < n; ++i) {
-    const int sp = carrier_of_surface[ps.strips[ps.strip[i]].surface];
+    const std::size_t s = ps.strips[ps.strip[i]].surface;
+    int sp = carrier_of_surface[s];
+    if (sp < 0) {
+      std::string lines;  // the splines sharing the surface, by their input lines
+      for (const int r : regions_of_surface[s]) lines += (lines.empty() ? "" : ", ") + carrier[static_cast<std::size_t>(r)];
+      // The region holding the panel's centroid: exactly one.
+      const Vec3 P = ps.centroid(i) * scale;
+      for (const int r : regions_of_surface[s])
+        if (region_of[static_cast<std::size_t>(r)]->contains(P)) {
+          if (sp >= 0)
+            throw InputError("structure", 0, "splines of '" + ps.surfaces[s].name + "' (" + lines + ")",
+                             "box arrays that do not overlap",
+                             "a panel at (" + std::to_string(P.x()) + ", " + std::to_string(P.y()) + ", " +
+                                 std::to_string(P.z()) + ") m in " + carrier[static_cast<std::size_t>(sp)] + " and " +
+                                 carrier[static_cast<std::size_t>(r)]);
+          sp = r;
+        }
+      if (sp < 0)
+        throw InputError("structure", 0, "splines of '" + ps.surfaces[s].name + "' (" + lines + ")",
+                         "every box of the panel in a spline's BOX1..BOX2 (its loads would never reach the structure)",
+                         "a panel at (" + std::to_string(P.x()) + ", " + std::to_string(P.y()) + ", " +
+                             std::to_string(P.z()) + ") m in none");
+    }
     out.panel_axis[i] = sp;
-    members[sp].push_back(i);
+    members[static_cast<std::size_t>(sp)].push_back(i);
   }
   const std::size_t first_plate = loading.axes.size(), first_line = first_plate + loading.plates.size(),
                     first_rigid = first_line + loading.lines.size();

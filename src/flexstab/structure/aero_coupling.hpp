@@ -17,6 +17,7 @@
 // Every surface is carried: by an axis, a plate spline, or rigidly by one node.
 #pragma once
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,20 @@ struct RigidAttachment {
   int line = 0;
 };
 
+/// Part of a lifting surface: the panels whose centroids lie in the span fractions
+/// [s0, s1] and chord fractions [c0, c1] of the quadrilateral with leading-edge points p1,
+/// p4 (metres; span measured in the y-z plane) and streamwise chords x12, x43: a NASTRAN
+/// spline's rectangular array of boxes BOX1..BOX2 on its CAERO1 (QRG SPLINE1), so several
+/// splines can share one panel.
+struct PanelRegion {
+  Vec3 p1 = Vec3::Zero(), p4 = Vec3::UnitY();
+  double x12 = 1, x43 = 1;
+  double s0 = 0, s1 = 1, c0 = 0, c1 = 1;
+  /// The region's span and chord fractions of point P (metres).
+  bool contains(const Vec3& P) const;
+  PanelRegion mirrored() const;  ///< the region's image in y = 0
+};
+
 /// A surface carried by an infinite plate spline through structural grids.
 struct PlateSplineLoading {
   std::string surface;
@@ -58,6 +73,7 @@ struct PlateSplineLoading {
   std::vector<Vec3> points;
   double smoothing = 0.0;   ///< SurfaceSplineOptions::smoothing
   int line = 0;             ///< input line, for errors
+  std::optional<PanelRegion> region;  ///< only these panels of the surface (else all)
 };
 
 /// A surface carried by a linear (beam) spline through structural grids (NASTRAN SPLINE2,
@@ -73,6 +89,7 @@ struct LinearSplineLoading {
   Vec3 axis_origin = Vec3::Zero(), axis_y = Vec3::UnitY();
   LinearSplineOptions options;  ///< DTOR, DTHX, DTHY (flexibilities in metres: SI)
   int line = 0;
+  std::optional<PanelRegion> region;  ///< only these panels of the surface (else all)
 };
 
 /// How the structure carries the lifting surfaces: every surface (and every YDUPLICATE
