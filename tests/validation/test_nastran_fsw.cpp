@@ -17,10 +17,15 @@
 //    5% of NASTRAN's, free-free against unrestrained and fixed-free (clamp at the SUPORT
 //    grid) against restrained; the canard's CL_ELEV ratio within 1%. Asserted at 6% and 2%.
 // The elastic increments themselves (ratio - 1) for alpha are 12% (unrestrained) and 27%
-// (restrained) smaller than NASTRAN's; halving the wing's J or taking 0.8 EI moves the alpha
-// ratios onto NASTRAN's but the canard's 6% past it, so no single section property explains
-// the difference (the section properties NX computes for PBEAML and the aerodynamic method
-// both enter; not separated here).
+// (restrained) smaller than NASTRAN's. Where that comes from, as far as it was followed: not
+// the paneling (refined x2 and x4 the ratios move by 1% or less); not one section property
+// (halving the wing's J or taking 0.8 EI moves the alpha ratios onto NASTRAN's but the
+// canard's 6% past it); not the spline's equations (structure/spline.hpp is NASTRAN-95's
+// LSPLIN term by term), though the wing's beam spline through staggered fore and aft grids
+// is sensitive to how it interpolates (DTOR 0.1 / 10 instead of 1 moves the CL_alpha ratio
+// from 1.345 to 1.274 / 1.366). Left: the aerodynamic method (DLM boxes with their 1/4-3/4
+// chord points against constant-pressure panels) and the section properties NX computes for
+// PBEAML/CBEAM.
 #include <gtest/gtest.h>
 
 #include <cmath>

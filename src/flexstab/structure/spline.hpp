@@ -100,7 +100,11 @@ Eigen::VectorXd surface_spline_loads(const SurfaceSpline& s, const Eigen::Vector
 // infinite flexibility), 0 attaches it rigidly. With every rotation attached rigidly the
 // deflection between neighbouring stations is the cubic Hermite interpolant of their
 // deflections and slopes (the unloaded Euler beam) and the twist is linear: the flexstab
-// elastic axis' own kinematics (BeamInterpolation::Hermite).
+// elastic axis' own kinematics (BeamInterpolation::Hermite). The system is NASTRAN-95's
+// LSPLIN (github.com/nasa/NASTRAN-95, mis/lsplin.f) term by term: heave-heave
+// |dy|^3/12 - x_i x_j DTOR |dy|/2, heave-twist x_i DTOR |dy|/2, twist-twist -DTOR |dy|/2,
+// slope-slope -|dy|/2, the rigid columns 1, y, -x, with KY = 0 (no image in the plane of
+// symmetry) as mis/gipsst.f calls it for SPLINE2.
 
 struct LinearSplineOptions {
   double dtor = 1.0;  ///< EI/GJ of the spline beam (> 0)
