@@ -383,21 +383,26 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
       r.c0 = chord[static_cast<std::size_t>(j0)], r.c1 = chord[static_cast<std::size_t>(j1) + 1];
       return r;
     };
+    // A spline's SET1 grids: the node each rides on and its own position (a grid tied by
+    // RBAR/RBE2 moves with its node).
+    auto set_grids = [&](int setg, std::vector<int>& nodes, std::vector<V3>& points) {
+      for (const int id : aero.set1.at(setg)) {
+        const auto it = deck->grids.find(id);
+        const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
+        if (node < 0)
+          throw InputError(deck_path, aero.set1_line.at(setg), "SET1 " + std::to_string(setg) + " G",
+                           "grids of the deck on a CBAR/CBEAM or tied to one", std::to_string(id));
+        nodes.push_back(node);
+        points.push_back(it->second.position);
+      }
+    };
     for (const auto& s1 : aero.spline1) {
       const auto& c = aero.caero1.at(s1.caero);
       structure::PlateSplineLoading p;
       p.surface = caero1_surface_name(c.eid);
       p.line = s1.line;
       p.region = box_region(aero, c, s1.box1, s1.box2, "SPLINE1 " + std::to_string(s1.eid) + " BOX1 BOX2", s1.line);
-      for (const int id : aero.set1.at(s1.setg)) {
-        const auto it = deck->grids.find(id);
-        const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
-        if (node < 0)
-          throw InputError(deck_path, aero.set1_line.at(s1.setg), "SET1 " + std::to_string(s1.setg) + " G",
-                           "grids of the deck on a CBAR/CBEAM or tied to one", std::to_string(id));
-        p.nodes.push_back(node);
-        p.points.push_back(it->second.position);
-      }
+      set_grids(s1.setg, p.nodes, p.points);
       out.loading.plates.push_back(p);
       // A panel in the plane of symmetry (a fin) is its own image: nothing more to carry.
       if (!c.in_plane()) add_image(p);
@@ -410,15 +415,7 @@ StructureInput read_imported(const Node& top, const core::UnitSystem& u, Structu
       l.surface = caero1_surface_name(c.eid);
       l.line = s2.line;
       l.region = box_region(aero, c, s2.box1, s2.box2, "SPLINE2 " + std::to_string(s2.eid) + " ID1 ID2", s2.line);
-      for (const int id : aero.set1.at(s2.setg)) {
-        const auto it = deck->grids.find(id);
-        const int node = it == deck->grids.end() ? -1 : it->second.node >= 0 ? it->second.node : it->second.attached_to;
-        if (node < 0)
-          throw InputError(deck_path, aero.set1_line.at(s2.setg), "SET1 " + std::to_string(s2.setg) + " G",
-                           "grids of the deck on a CBAR/CBEAM or tied to one", std::to_string(id));
-        l.nodes.push_back(node);
-        l.points.push_back(it->second.position);
-      }
+      set_grids(s2.setg, l.nodes, l.points);
       // The deck's frames are in its units (to_si scaled the grids): the axis origin and
       // the rotational flexibilities (length, EI = 1) alike.
       l.axis_origin = s2.axis_origin * deck_length;
