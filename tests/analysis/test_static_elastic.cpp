@@ -8,6 +8,8 @@
 // root on y = 0, the left half the mirror image of the right.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -425,4 +427,44 @@ TEST(StaticElastic, CanardOnAFlexibleFuselageGainsOneOverOneMinusK) {
     }
     EXPECT_GT(e.get("CL", "canard"), 1.05 * r.get("CL", "canard"));
   }
+}
+
+// NASTRAN's SPLINE2 through the elastic axis' nodes with its rotations rigidly attached
+// (DTHX = DTHY = 0), along the axis of an unswept wing, means the flexstab axis' own
+// attachment (structure/spline.hpp: the free beam between stations is the element's cubic
+// Hermite deflection, its twist linear; test_aero_coupling checks the coupling matrices to
+// 1e-12). Here the consequence the issue asks for: every static-elastic derivative, rates
+// included, of the two airplanes within 1e-6 relative (fixed-free at the root, q half of q_D).
+TEST(StaticElastic, ALinearSplineThroughTheAxisNodesGivesTheAxisDerivatives) {
+  // Arrange
+  const auto w = elastic_wing(4.0, 8, 8, 4);
+  structure::SurfaceLoading by_spline;
+  for (int side : {+1, -1}) {
+    structure::LinearSplineLoading l;
+    l.surface = "wing";
+    l.side = side;
+    for (int k = 0; k <= 8; ++k) l.nodes.push_back(w->model.global_node({side > 0 ? 0 : 1, k}));
+    l.axis_origin = Vec3(kXea, 0.0, 0.0);
+    l.axis_y = Vec3(0.0, side, 0.0);
+    by_spline.lines.push_back(l);
+  }
+  const auto coupling = structure::couple(w->panels, 1.0, w->assembled, &w->model, by_spline);
+  const analysis::AeroelasticOperators ops(*w->rigid, coupling, 1.0);
+  const Eigen::MatrixXd G = structure::fixed_free_flexibility(w->assembled, w->root);
+  const double q = 0.5 * analysis::divergence_pressure(*w->ops, G);
+  // Act
+  const auto a = analysis::StaticElastic(*w->ops, G, q).analyse({});
+  const auto b = analysis::StaticElastic(ops, G, q).analyse({});
+  // Assert
+  const Eigen::MatrixXd& x = a.derivatives.value;
+  const Eigen::MatrixXd& y = b.derivatives.value;
+  EXPECT_LT((x - y).cwiseAbs().maxCoeff(), 1e-6 * y.cwiseAbs().maxCoeff());
+  EXPECT_GT(std::abs(a.derivatives.get("CL", "alpha") / cl_alpha(*w->rigid) - 1.0), 0.1);  // elastic indeed
+  ASSERT_TRUE(a.rate_derivatives && b.rate_derivatives);
+  const Eigen::MatrixXd& xr = a.rate_derivatives->value;
+  const Eigen::MatrixXd& yr = b.rate_derivatives->value;
+  EXPECT_LT((xr - yr).cwiseAbs().maxCoeff(), 1e-6 * yr.cwiseAbs().maxCoeff());
+  std::printf("  linear spline vs axis: derivatives %.2e, rate derivatives %.2e (max abs difference / max abs)\n",
+              (x - y).cwiseAbs().maxCoeff() / y.cwiseAbs().maxCoeff(),
+              (xr - yr).cwiseAbs().maxCoeff() / yr.cwiseAbs().maxCoeff());
 }
