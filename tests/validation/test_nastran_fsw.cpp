@@ -23,9 +23,11 @@
 // canard's 6% past it); not the spline's equations (structure/spline.hpp is NASTRAN-95's
 // LSPLIN term by term), though the wing's beam spline through staggered fore and aft grids
 // is sensitive to how it interpolates (DTOR 0.1 / 10 instead of 1 moves the CL_alpha ratio
-// from 1.345 to 1.274 / 1.366). Left: the aerodynamic method (DLM boxes with their 1/4-3/4
-// chord points against constant-pressure panels) and the section properties NX computes for
-// PBEAML/CBEAM.
+// from 1.345 to 1.274 / 1.366), and so is the choice of spline itself: the same six grids on
+// a SPLINE1 (plate) give 1.285 free-free, 1.074 fixed-free. With so few grids the
+// interpolation is the largest lever found. Left: where the spline is sampled (DLM box
+// centres against the panels' control points and centroids), the aerodynamic method, and the
+// section properties NX computes for PBEAML/CBEAM.
 #include <gtest/gtest.h>
 
 #include <cmath>
