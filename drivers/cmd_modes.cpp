@@ -44,7 +44,7 @@ void add_modes_command(CLI::App& app, Action& action) {
         std::cout << io::structure_json(c.structure->source, flex->assembled, flex->modes, flex->clamp).dump(2)
                   << "\n";
       else
-        std::cout << io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp);
+        std::cout << io::structure_table(c.structure->source, flex->assembled, flex->modes, flex->clamp, c.output_units);
       std::cerr << "flexstab: wrote " << (dir / "modes.h5").string() << ", modes.xdmf\n";
       return 0;
     };

@@ -557,3 +557,16 @@ TEST(CaseReader, BadStructureDynamicsNamesTheField) {
   expect_error(with_dynamics("dynamics: {modes: 2, structural_g: -0.04}"), "case.structure.dynamics.structural_g", 23);
   expect_error(with_dynamics("dynamics: {modes: 2, zeta: 0.02}"), "case.structure.dynamics.zeta", 23);
 }
+
+// output.units chooses the units of the text reports (run, modes); a sweep writes only
+// sweep.h5, in SI: the keyword is said to have no effect there, not silently dropped.
+TEST(CaseReader, OutputUnitsOnASweepWarnsThatTheSweepFileIsSi) {
+  const auto run = config::read_case(write_case("units_run.yaml", std::string(kInline) + "output: {units: ft-slug}\n"));
+  EXPECT_TRUE(run.warnings.empty());
+  EXPECT_EQ(run.output_units.name, "ft-slug");
+  const std::string sweep = replace(kInline, "conditions:", "sweep: {mach: [0.3], alpha: [0, 2]}\nconditions:") +
+                            "output: {units: ft-slug}\n";
+  const auto s = config::read_case(write_case("units_sweep.yaml", sweep));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("output.units: a sweep writes sweep.h5, which is SI"), std::string::npos) << s.warnings[0];
+}

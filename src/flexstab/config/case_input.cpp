@@ -639,6 +639,11 @@ CaseInput read_case(const std::string& path) {
       const std::string name = o["units"].text();
       try {
         c.output_units = name == "case" ? c.units : core::unit_system(name);
+        // Only the text reports of run and modes have units to choose: said, not ignored.
+        if (c.is_sweep && c.output_units.name != "SI")
+          c.warnings.push_back(fmt::format("{}:{}: output.units: a sweep writes sweep.h5, which is SI (with its units "
+                                           "named); {} applies to the reports of flexstab run and modes only",
+                                           c.file, o["units"].line(), c.output_units.name));
       } catch (const std::invalid_argument&) {
         o["units"].fail(std::string("case or one of ") + core::unit_system_names(), o["units"].found());
       }
