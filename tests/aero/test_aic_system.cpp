@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "flexstab/aero/aic_layout.hpp"
 #include "flexstab/aero/aic_system.hpp"
 #include "flexstab/aero/boundary_conditions.hpp"
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
@@ -273,5 +274,65 @@ TEST(AicStripConditions, YduplicateScaleAndTranslateEqualTheHalvesWrittenByHand)
     const Eigen::MatrixXd& da = sa.result.derivatives.value;
     const Eigen::MatrixXd& db = sb.result.derivatives.value;
     EXPECT_LT((da - db).norm(), 1e-10 * db.norm()) << "M=" << mach;
+  }
+}
+
+// The symmetric and antisymmetric systems share their pair part's kernel work
+// (aero/aic_layout.hpp: S = P + Q, A = P - Q from one evaluation of P and Q): each system's
+// entries equal, bit for bit, those of its own generator, on a geometry with mirrored pairs,
+// centreline panels (a fin), NOWAKE and CLAF rows, tiles of any shape.
+TEST(AicSymmetry, PairTilesEqualEachSystemsOwnGeneratorBitForBit) {
+  auto g = avl(kWingTail + "SURFACE\nFin\n3 0.0 3 0.0\nSECTION\n3.1 0 0.3 0.7 0\nSECTION\n3.4 0 1.2 0.4 0\n");
+  g.surfaces[0].sections[0].claf = 0.85;
+  for (double mach : {0.4, 1.7}) {
+    const auto ps = geometry::build_panels(g, {.cp_chord_fraction = config::default_cp_fraction(mach)});
+    const aero::SplitLayouts split = aero::split_layouts(ps, true);
+    ASSERT_TRUE(split.symmetric);
+    ASSERT_FALSE(split.centre.empty());
+    const aero::StripConditions cond(ps, mach);
+    ASSERT_FALSE(cond.empty());
+    const std::size_t h = split.half.size();
+    auto gs = aero::normalwash_generator(split.sym, mach, 64, cond), ga = aero::normalwash_generator(split.anti, mach, 64, cond);
+    std::vector<double> es(h * h), ea(h * h), ts(h * h), ta(h * h), scratch;
+    gs(0, h, 0, h, es.data(), h);
+    ga(0, h, 0, h, ea.data(), h);
+    // Uneven tiles, written into the whole arrays at their offsets.
+    const std::size_t cuts[] = {0, 5, 7, h};
+    for (int bi = 0; bi < 3; ++bi)
+      for (int bj = 0; bj < 3; ++bj) {
+        const std::size_t i0 = cuts[bi], i1 = cuts[bi + 1], j0 = cuts[bj], j1 = cuts[bj + 1];
+        aero::fill_pair_tiles(split, mach, cond, {i0, i1, j0, j1}, ts.data() + i0 + j0 * h, h, ta.data() + i0 + j0 * h,
+                              h, scratch);
+      }
+    for (std::size_t e = 0; e < h * h; ++e) {
+      ASSERT_EQ(ts[e], es[e]) << "symmetric entry " << e << " M " << mach;
+      ASSERT_EQ(ta[e], ea[e]) << "antisymmetric entry " << e << " M " << mach;
+    }
+  }
+}
+
+// AicSystem assembles both systems in one pass (double and mixed) or each alone (mixed-lean,
+// which keeps no double matrix): with a block size that leaves tiles straddling the pair part
+// and the centre panels, the solutions equal the dense system's.
+TEST(AicSymmetry, JointAndSeparateAssemblySolveTheDenseSystem) {
+  const auto g = avl(kWingTail + "SURFACE\nFin\n3 0.0 3 0.0\nSECTION\n3.1 0 0.3 0.7 0\nSECTION\n3.4 0 1.2 0.4 0\n");
+  const double mach = 0.4;
+  const auto ps = geometry::build_panels(g, {.cp_chord_fraction = config::default_cp_fraction(mach)});
+  Eigen::MatrixXd a = kernel_aic(ps, mach);
+  const aero::StripConditions cond(ps, mach);
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j) a(i, j) = cond.entry(static_cast<int>(i), static_cast<int>(j), a(i, j));
+  Eigen::MatrixXd rhs = aero::unit_right_hand_sides(ps, config::reference_of(g)).columns;
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+    if (cond.circulation_row(static_cast<int>(i))) rhs.row(i).setZero();
+  const Eigen::MatrixXd expect = a.partialPivLu().solve(rhs);
+  for (auto precision : {Precision::Double, Precision::Mixed, Precision::MixedLean}) {
+    aero::AicOptions opt;
+    opt.block = 7;
+    opt.precision = precision;
+    const aero::AicSystem aic(ps, mach, opt);
+    ASSERT_TRUE(aic.uses_symmetry());
+    ASSERT_GT(aic.system_sizes()[1], aic.system_sizes()[0]);  // centre panels in the antisymmetric system
+    EXPECT_LT(rel(aic.solve(rhs), expect), 1e-10) << precision_name(precision);
   }
 }

@@ -67,10 +67,10 @@ TEST(RunCommand, WritesResultsMatchingTheLibrary) {
     std::ifstream log(dir / "err.txt");
     const std::string text((std::istreambuf_iterator<char>(log)), {});
     const auto at = [&](const std::string& s, std::size_t from = 0) { return text.find(s, from); };
-    const auto asm1 = at("| condition 1/2 sub (Mach 0.5) | assembly: symmetric AIC at Mach 0.5, ");
+    const auto asm1 = at("| condition 1/2 sub (Mach 0.5) | assembly: symmetric and antisymmetric AIC at Mach 0.5, ");
     const auto fac1 = at("| condition 1/2 sub (Mach 0.5) | factorization: symmetric AIC at Mach 0.5, ");
     const auto done1 = at("| condition 1/2 sub (Mach 0.5) done | about ");
-    const auto asm2 = at("| condition 2/2 sup (Mach 1.8) | assembly: symmetric AIC at Mach 1.8, ");
+    const auto asm2 = at("| condition 2/2 sup (Mach 1.8) | assembly: symmetric and antisymmetric AIC at Mach 1.8, ");
     const auto left2 = at(" left", asm2);
     const auto out = at("| output: results.h5");
     for (auto p : {asm1, fac1, done1, asm2, left2, out}) EXPECT_NE(p, std::string::npos) << text;

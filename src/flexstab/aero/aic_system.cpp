@@ -6,101 +6,14 @@
 #include <memory>
 #include <mpi.h>
 
+#include "flexstab/aero/aic_layout.hpp"
 #include "flexstab/core/error.hpp"
+#include "flexstab/core/progress.hpp"
 #include "flexstab/parallel/memory_estimate.hpp"
 #include "kernels/panel_influence.hpp"
 #include "kernels/section_2d.hpp"
 
 namespace flexstab::aero {
-
-namespace {
-
-/// The kernel geometry of a list of panels, contiguous, in the order of the system's
-/// columns; `weight` scales a second (mirror) panel per column.
-struct ColumnPanels {
-  std::vector<double> xa, ya, za, ca, xb, yb, zb, cb;
-  void add(const geometry::PanelSet& ps, int j) {
-    xa.push_back(ps.xa[j]); ya.push_back(ps.ya[j]); za.push_back(ps.za[j]); ca.push_back(ps.ca[j]);
-    xb.push_back(ps.xb[j]); yb.push_back(ps.yb[j]); zb.push_back(ps.zb[j]); cb.push_back(ps.cb[j]);
-  }
-  kernels::Panels view() const {
-    return {xa.size(), xa.data(), ya.data(), za.data(), ca.data(), xb.data(), yb.data(), zb.data(), cb.data()};
-  }
-};
-
-/// One system's rows (control points) and columns (a panel, plus its mirror partner with
-/// weight +1 symmetric, -1 antisymmetric, 0 for a panel that is its own mirror).
-struct SystemLayout {
-  std::vector<double> px, py, pz, nx, ny, nz;
-  ColumnPanels primary, partner;
-  std::vector<double> weight;
-  std::vector<int> row_panel, col_panel;  ///< panel of each row / column (primary)
-  bool paired = false;
-
-  void add_row(const geometry::PanelSet& ps, int i) {
-    px.push_back(ps.cpx[i]); py.push_back(ps.cpy[i]); pz.push_back(ps.cpz[i]);
-    nx.push_back(ps.nx[i]); ny.push_back(ps.ny[i]); nz.push_back(ps.nz[i]);
-    row_panel.push_back(i);
-  }
-  void add_column(const geometry::PanelSet& ps, int j, int mirror, double w) {
-    col_panel.push_back(j);
-    primary.add(ps, j);
-    partner.add(ps, mirror >= 0 ? mirror : j);
-    weight.push_back(mirror >= 0 ? w : 0.0);
-    paired = paired || mirror >= 0;
-  }
-  std::size_t size() const { return px.size(); }
-};
-
-/// The tile generator: normalwash of columns [j0, j1) on rows [i0, i1), straight into the
-/// owner's block-cyclic storage. The kernel forms n_i . v_j(P_i) itself (normalwash_tile:
-/// only the components the normal needs); a mirror partner adds weight_j times its own
-/// normalwash, n . (v + w v2) = n . v + w n . v2. Must not throw (a rank that stopped would
-/// leave the others waiting in the next collective); non-finite values are caught by
-/// all_finite() after.
-// The strip conditions (NOWAKE, CLAF) are applied to the finished tile: they depend on the
-// row's panel and the column's primary panel only (a mirror partner lies in another strip).
-// The generator owns its layout and scratch: a mixed-lean solver calls it again for every
-// refinement residual, long after the constructor returned.
-parallel::DistMatrix::TileGenerator normalwash_generator(std::shared_ptr<const SystemLayout> layout, double mach,
-                                                         int block, const StripConditions& cond) {
-  std::vector<double> scratch(layout->paired ? static_cast<std::size_t>(block) * block : 0, 0.0);
-  return [layout, mach, scratch, &cond](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
-                                        double* tile, std::size_t ld) mutable {
-    const SystemLayout& s = *layout;
-    const auto conditions = [&] {
-      if (cond.empty()) return;
-      for (std::size_t j = j0; j < j1; ++j)
-        for (std::size_t i = i0; i < i1; ++i) {
-          double& t = tile[(i - i0) + (j - j0) * ld];
-          t = cond.entry(s.row_panel[i], s.col_panel[j], t);
-        }
-    };
-    const std::size_t m = i1 - i0;
-    double* t2 = scratch.data();
-    const kernels::Points pts{s.size(), s.px.data(), s.py.data(), s.pz.data()};
-    const kernels::Normals nrm{s.size(), s.nx.data(), s.ny.data(), s.nz.data()};
-    const kernels::Block blk{i0, i1, j0, j1};
-    try {
-      kernels::normalwash_tile(s.primary.view(), pts, nrm, mach, blk, tile, ld);
-      if (s.paired) kernels::normalwash_tile(s.partner.view(), pts, nrm, mach, blk, t2, m);
-    } catch (...) {
-      for (std::size_t j = j0; j < j1; ++j)
-        for (std::size_t i = i0; i < i1; ++i) tile[(i - i0) + (j - j0) * ld] = std::numeric_limits<double>::quiet_NaN();
-      return;
-    }
-    if (s.paired) {
-      for (std::size_t j = j0; j < j1; ++j) {
-        const double wj = s.weight[j];
-        if (wj == 0.0) continue;
-        for (std::size_t i = i0; i < i1; ++i) tile[(i - i0) + (j - j0) * ld] += wj * t2[(i - i0) + (j - j0) * m];
-      }
-    }
-    conditions();
-  };
-}
-
-}  // namespace
 
 StripConditions::StripConditions(const geometry::PanelSet& ps, double mach) : ps_(ps) {
   const std::size_t n = ps.size(), ns = ps.strips.size();
@@ -157,53 +70,40 @@ AicSystem::AicSystem(const geometry::PanelSet& ps, double mach, const AicOptions
               ? std::make_unique<parallel::BlacsGrid>(*comm_, opt.grid_rows, opt.grid_cols)
               : std::make_unique<parallel::BlacsGrid>(*comm_);
   const int nb = std::max(1, opt.block);
-  use_symmetry_ = opt.symmetry == SymmetryMode::Automatic && ps.symmetric();
-  const int n = static_cast<int>(ps.size());
-
-  std::vector<std::shared_ptr<SystemLayout>> layouts;
-  if (!use_symmetry_) {
-    auto s = std::make_shared<SystemLayout>();
-    for (int i = 0; i < n; ++i) { s->add_row(ps, i); s->add_column(ps, i, -1, 0.0); }
-    layouts.push_back(std::move(s));
-  } else {
-    for (int i = 0; i < n; ++i) {
-      if (ps.mirror[i] == i) centre_.push_back(i);
-      else if (ps.cpy[i] > 0.0) half_.push_back(i);
-    }
-    // Symmetric part: mirrored pairs carry equal pressures; centreline panels carry none.
-    auto s = std::make_shared<SystemLayout>(), a = std::make_shared<SystemLayout>();
-    for (int i : half_) { s->add_row(ps, i); s->add_column(ps, i, ps.mirror[i], +1.0); }
-    // Antisymmetric part: pairs carry opposite pressures; centreline panels are unknowns too.
-    for (int i : half_) { a->add_row(ps, i); a->add_column(ps, i, ps.mirror[i], -1.0); }
-    for (int i : centre_) { a->add_row(ps, i); a->add_column(ps, i, -1, 0.0); }
-    layouts.push_back(std::move(s));
-    layouts.push_back(std::move(a));
-  }
-  // Refuse, before allocating, a case that cannot fit (issue 3: memory per rank).
+  const SplitLayouts split = split_layouts(ps, opt.symmetry == SymmetryMode::Automatic);
+  use_symmetry_ = split.symmetric;
+  half_ = split.half, centre_ = split.centre;
+  std::vector<std::shared_ptr<const SystemLayout>> layouts;
+  if (use_symmetry_) layouts = {split.sym, split.anti};
+  else layouts = {split.full};
+  const auto precision_of = [&](const SystemLayout& l) {
+    return opt.precision.value_or(automatic_precision(static_cast<int>(l.size())));
+  };
+  // Refuse, before allocating, a case that cannot fit (issue 3: memory per rank). Both
+  // systems at once: the joint assembly below holds both double matrices before factoring.
   for (const auto& l : layouts)
     parallel::require_memory(
         *comm_, parallel::estimate_lu_memory(
                     static_cast<std::int64_t>(l->size()), 6 + 3 * static_cast<std::int64_t>(ps.control_names.size()),
-                    grid_->nprow(), grid_->npcol(), nb, true,
-                    parallel::matrix_entry_bytes(opt.precision.value_or(automatic_precision(static_cast<int>(l->size()))))));
-  auto factor = [&](std::shared_ptr<const SystemLayout> l, const char* what) -> std::unique_ptr<parallel::DenseSolver> {
-    if (l->size() == 0) return nullptr;  // e.g. no symmetric part: every panel lies in y = 0
-    const int size = static_cast<int>(l->size());
+                    grid_->nprow(), grid_->npcol(), nb, true, parallel::matrix_entry_bytes(precision_of(*l))));
+  const auto options = [&](const SystemLayout& l) {
     parallel::DenseSolverOptions so;
-    so.precision = opt.precision.value_or(automatic_precision(size));
+    so.precision = precision_of(l);
     // A tiny pivot means a panel whose control point sees almost no net normalwash.
     so.min_pivot_ratio = 1e-13;
+    return so;
+  };
+  // Name the panel a singular column stands for: a singular AIC is a geometry the panel
+  // checks (geometry/panel_checks.hpp) did not catch.
+  const auto guarded = [&](const SystemLayout& l, const char* what, auto&& make) -> std::unique_ptr<parallel::DenseSolver> {
     std::unique_ptr<parallel::DenseSolver> lu;
     try {
-      lu = std::make_unique<parallel::DenseSolver>(*grid_, size, nb, normalwash_generator(l, mach, nb, conditions_), so,
-                                                   fmt::format("{} AIC at Mach {}", what, mach));
+      lu = make();
     } catch (const parallel::NonFiniteMatrixError&) {
       throw AnalysisError(fmt::format(
           "{} AIC at Mach {} has non-finite entries (a control point on a singular line of a panel)", what, mach));
     } catch (const parallel::SingularMatrixError& e) {
-      // Name the panel the column stands for: a singular AIC is a geometry the panel checks
-      // (geometry/panel_checks.hpp) did not catch.
-      const int p = l->col_panel[static_cast<std::size_t>(e.column() - 1)];
+      const int p = l.col_panel[static_cast<std::size_t>(e.column() - 1)];
       const auto& st = ps.strips[static_cast<std::size_t>(ps.strip[static_cast<std::size_t>(p)])];
       throw AnalysisError(fmt::format(
           "{}: the pivot of panel {} (surface {}, control point ({:.6g}, {:.6g}, {:.6g})) vanished: its influence is a "
@@ -215,11 +115,62 @@ AicSystem::AicSystem(const geometry::PanelSet& ps, double mach, const AicOptions
     timings_.factorization += lu->factorization_seconds();
     return lu;
   };
+  auto factor = [&](std::shared_ptr<const SystemLayout> l, const char* what) -> std::unique_ptr<parallel::DenseSolver> {
+    if (l->size() == 0) return nullptr;  // e.g. no symmetric part: every panel lies in y = 0
+    return guarded(*l, what, [&] {
+      return std::make_unique<parallel::DenseSolver>(*grid_, static_cast<int>(l->size()), nb,
+                                                     normalwash_generator(l, mach, nb, conditions_), options(*l),
+                                                     fmt::format("{} AIC at Mach {}", what, mach));
+    });
+  };
+  const bool joint = use_symmetry_ && !half_.empty() && precision_of(*split.sym) != Precision::MixedLean &&
+                     precision_of(*split.anti) != Precision::MixedLean;
   if (!use_symmetry_) {
     full_ = factor(layouts[0], "full");
-  } else {
+  } else if (!joint) {
     sym_ = factor(layouts[0], "symmetric");
     anti_ = factor(layouts[1], "antisymmetric");
+  } else {
+    // Both systems from one kernel pass over their pair part (aic_layout.hpp): every block of
+    // the symmetric system is the leading part of the antisymmetric system's block with the
+    // same origin, owned by the same rank (same grid and block size).
+    const double t0 = MPI_Wtime();
+    core::progress(core::Stage::assembly, fmt::format("symmetric and antisymmetric AIC at Mach {}, {} + {} unknowns",
+                                                      mach, split.sym->size(), split.anti->size()));
+    const std::size_t h = half_.size();
+    const int hs = static_cast<int>(h), ha = static_cast<int>(split.anti->size());
+    parallel::DistMatrix s(*grid_, hs, hs, nb), a(*grid_, ha, ha, nb);
+    auto anti_gen = normalwash_generator(split.anti, mach, nb, conditions_);
+    std::vector<double> scratch;
+    const std::size_t lds = static_cast<std::size_t>(s.lld()), lda = static_cast<std::size_t>(a.lld());
+    a.layout().for_each_block([&](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, std::size_t off) {
+      double* ta = a.data() + off;
+      const std::size_t pi1 = std::min(i1, h), pj1 = std::min(j1, h);
+      if (i0 < pi1 && j0 < pj1) {
+        double* ts = s.data() + static_cast<std::size_t>(s.local_row(static_cast<int>(i0))) +
+                     static_cast<std::size_t>(s.local_col(static_cast<int>(j0))) * lds;
+        fill_pair_tiles(split, mach, conditions_, {i0, pi1, j0, pj1}, ts, lds, ta, lda, scratch);
+        if (j1 > pj1) anti_gen(i0, pi1, pj1, j1, ta + (pj1 - j0) * lda, lda);
+      } else if (i0 < pi1) {
+        anti_gen(i0, pi1, j0, j1, ta, lda);
+      }
+      if (i1 > h) {
+        const std::size_t r0 = std::max(i0, h);
+        anti_gen(r0, i1, j0, j1, ta + (r0 - i0), lda);
+      }
+    });
+    // The pair part's kernel work serves both: each system is charged its share of entries.
+    const double seconds = MPI_Wtime() - t0, ns = double(h) * double(h), na = double(ha) * double(ha);
+    const auto make = [&](parallel::DistMatrix m, std::shared_ptr<const SystemLayout> l, const char* what,
+                          double share) {
+      return guarded(*l, what, [&] {
+        return std::make_unique<parallel::DenseSolver>(*grid_, std::move(m), share * seconds,
+                                                       normalwash_generator(l, mach, nb, conditions_), options(*l),
+                                                       fmt::format("{} AIC at Mach {}", what, mach));
+      });
+    };
+    sym_ = make(std::move(s), split.sym, "symmetric", ns / (ns + na));
+    anti_ = make(std::move(a), split.anti, "antisymmetric", na / (ns + na));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "flexstab/core/blas.hpp"
 #include "flexstab/core/error.hpp"
 #include "kernels/panel_influence.hpp"
 
@@ -146,13 +147,14 @@ Eigen::MatrixXd induced_velocity(const geometry::PanelSet& ps, const FieldPoints
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(3 * static_cast<Eigen::Index>(ne), kk);
   const int rank = comm ? comm->rank() : 0, size = comm ? comm->size() : 1;
   std::vector<double> u(kPointBlock * kPanelBlock), v(u.size()), w(u.size());
-  using Map = Eigen::Map<const Eigen::MatrixXd>;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     if (static_cast<int>(b % static_cast<std::size_t>(size)) != rank) continue;
     const auto [i0, i1, plane] = blocks[b];
     const std::size_t m = i1 - i0;
     const Eigen::Index mm = static_cast<Eigen::Index>(m);
-    Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(3 * mm, kk);
+    // Per component, and the normalwash path's n w_n apart (one plane per point block).
+    Eigen::MatrixXd acc[4];
+    for (auto& a : acc) a = Eigen::MatrixXd::Zero(mm, kk);
     for (const auto& r : pan_ranges)
       for (std::size_t j0 = r.begin; j0 < r.end; j0 += kPanelBlock) {
         const std::size_t j1 = std::min(r.end, j0 + kPanelBlock), nj = j1 - j0;
@@ -160,23 +162,19 @@ Eigen::MatrixXd induced_velocity(const geometry::PanelSet& ps, const FieldPoints
         const Eigen::Index jj = static_cast<Eigen::Index>(nj);
         if (plane >= 0 && plane == r.key) {
           kernels::normalwash_tile(panels, kp, kn, mach, {i0, i1, j0, j1}, w.data(), m);
-          const Eigen::MatrixXd cw = Map(w.data(), mm, jj) * blk;
-          const Eigen::Vector3d& nrm = planes.normal[plane];
-          for (int c = 0; c < 3; ++c)
-            if (nrm(c) != 0.0)
-              for (Eigen::Index q = 0; q < mm; ++q) acc.row(3 * q + c) += nrm(c) * cw.row(q);
+          core::gemm_accumulate(w.data(), mm, jj, mm, blk, acc[3]);
           continue;
         }
         kernels::velocity_tile(panels, kp, mach, {i0, i1, j0, j1}, {u.data(), v.data(), w.data(), m});
-        const Eigen::MatrixXd cu = Map(u.data(), mm, jj) * blk, cv = Map(v.data(), mm, jj) * blk,
-                              cw = Map(w.data(), mm, jj) * blk;
-        for (Eigen::Index q = 0; q < mm; ++q) {
-          acc.row(3 * q) += cu.row(q);
-          acc.row(3 * q + 1) += cv.row(q);
-          acc.row(3 * q + 2) += cw.row(q);
-        }
+        core::gemm_accumulate(u.data(), mm, jj, mm, blk, acc[0]);
+        core::gemm_accumulate(v.data(), mm, jj, mm, blk, acc[1]);
+        core::gemm_accumulate(w.data(), mm, jj, mm, blk, acc[2]);
       }
-    y.middleRows(3 * static_cast<Eigen::Index>(i0), acc.rows()) = acc;
+    if (plane >= 0)
+      for (int c = 0; c < 3; ++c)
+        if (planes.normal[plane](c) != 0.0) acc[c] += planes.normal[plane](c) * acc[3];
+    for (Eigen::Index q = 0; q < mm; ++q)
+      for (int c = 0; c < 3; ++c) y.row(3 * (static_cast<Eigen::Index>(i0) + q) + c) = acc[c].row(q);
   }
   if (comm && size > 1) comm->allreduce_sum_inplace({y.data(), static_cast<std::size_t>(y.size())});
   if (!y.allFinite())

@@ -6,7 +6,9 @@
 // being stored: the kernels' block generator fills row blocks of A at M + h and M - h, and
 // (A(M + h) - A(M - h)) / 2h times the columns is accumulated block by block (central
 // difference of the kernel alone, O(h^2) with h = 1e-4 M; the strip conditions, CLAF's 2-D
-// rows and NOWAKE's circulation rows, at each Mach number as the AIC has them). Supersonic
+// rows and NOWAKE's circulation rows, at each Mach number as the AIC has them). On a
+// symmetric panel set through the symmetric and antisymmetric systems, whose pair part
+// shares its kernel work (aic_layout.hpp): n^2 / 2 kernel evaluations per Mach number. Supersonic
 // kernels are only piecewise smooth in M (Mach-cone membership): h stays inside a piece
 // for every geometry but those with a point on a Mach line.
 #pragma once

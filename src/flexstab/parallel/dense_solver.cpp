@@ -38,17 +38,37 @@ DenseSolver::DenseSolver(const BlacsGrid& grid, int n, int nb, DistMatrix::TileG
     : grid_(grid), n_(n), nb_(nb), gen_(std::move(gen)), opt_(options), what_(std::move(what)),
       layout_(grid, n, n, nb, nb) {
   stats_.asked = stats_.used = opt_.precision;
-  const Communicator& comm = grid_.comm();
   const double t0 = MPI_Wtime();
   core::progress(core::Stage::assembly, fmt::format("{}, {} unknowns", what_, n_));
+  std::unique_ptr<DistMatrix> a;
+  if (opt_.precision != Precision::MixedLean) {
+    a = std::make_unique<DistMatrix>(grid_, n_, n_, nb_);
+    a->fill_tiles(gen_);
+  }
+  factor(std::move(a), t0);
+}
+
+DenseSolver::DenseSolver(const BlacsGrid& grid, DistMatrix assembled, double assembly_seconds,
+                         DistMatrix::TileGenerator gen, DenseSolverOptions options, std::string what)
+    : grid_(grid), n_(assembled.rows()), nb_(assembled.row_block()), gen_(std::move(gen)), opt_(options),
+      what_(std::move(what)), layout_(grid, n_, n_, nb_, nb_) {
+  if (assembled.rows() != assembled.cols() || assembled.row_block() != assembled.col_block() ||
+      &assembled.grid() != &grid)
+    throw std::invalid_argument("DenseSolver: an assembled matrix must be square, in square blocks, on this grid");
+  if (opt_.precision == Precision::MixedLean)
+    throw std::invalid_argument("DenseSolver: mixed-lean keeps no double matrix; assemble it through the generator");
+  stats_.asked = stats_.used = opt_.precision;
+  factor(std::make_unique<DistMatrix>(std::move(assembled)), MPI_Wtime() - assembly_seconds);
+}
+
+void DenseSolver::factor(std::unique_ptr<DistMatrix> assembled, double t0) {
+  const Communicator& comm = grid_.comm();
   if (opt_.precision == Precision::Double) {
-    DistMatrix a(grid_, n_, n_, nb_);
-    a.fill_tiles(gen_);
     const double t1 = MPI_Wtime();
     stats_.assembly_seconds = comm.allreduce_max(t1 - t0);
-    if (!a.all_finite()) throw NonFiniteMatrixError(fmt::format("{} has non-finite entries", what_));
+    if (!assembled->all_finite()) throw NonFiniteMatrixError(fmt::format("{} has non-finite entries", what_));
     core::progress(core::Stage::factorization, fmt::format("{}, {} unknowns, double", what_, n_));
-    factor_double(std::move(a));
+    factor_double(std::move(*assembled));
     stats_.factorization_seconds = comm.allreduce_max(MPI_Wtime() - t1);
     return;
   }
@@ -69,9 +89,8 @@ DenseSolver::DenseSolver(const BlacsGrid& grid, int n, int nb, DistMatrix::TileG
         f[off + (i - i0) + (j - j0) * ld] = static_cast<float>(v);
       }
   };
-  if (opt_.precision == Precision::Mixed) {
-    a_ = std::make_unique<DistMatrix>(grid_, n_, n_, nb_);
-    a_->fill_tiles(gen_);
+  if (assembled) {
+    a_ = std::move(assembled);
     // The whole local array at once, columns over the OpenMP team (the float array's first
     // touch and the conversion are a memory pass each: one thread leaves half the bandwidth).
     const double* a = a_->data();

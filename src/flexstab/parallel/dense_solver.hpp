@@ -85,6 +85,13 @@ class DenseSolver {
   /// NonFiniteMatrixError for a non-finite entry, SingularMatrixError for a zero pivot.
   DenseSolver(const BlacsGrid& grid, int n, int nb, DistMatrix::TileGenerator gen, DenseSolverOptions options,
               std::string what = "matrix");
+  /// Factor a matrix its caller assembled (square blocks, on `grid`), e.g. two systems filled
+  /// from one kernel pass (aero/aic_layout.hpp: the symmetric and antisymmetric AICs share
+  /// every entry's kernel work); `assembly_seconds` (this rank's) counts as its assembly.
+  /// Double or Mixed: mixed-lean keeps no double matrix and assembles through `gen` itself
+  /// (std::invalid_argument here). `gen` must generate the same matrix (fall-back, lean).
+  DenseSolver(const BlacsGrid& grid, DistMatrix assembled, double assembly_seconds, DistMatrix::TileGenerator gen,
+              DenseSolverOptions options, std::string what = "matrix");
   ~DenseSolver();
 
   int n() const { return n_; }
@@ -108,6 +115,9 @@ class DenseSolver {
   /// double copy, made at the first call): GMRES-IR's preconditioner, whose products must be
   /// formed at the working precision (Carson & Higham 2018, sec. 3).
   Eigen::MatrixXd precondition(const Eigen::MatrixXd& r) const;
+  /// Factor in the precision asked for; `assembled` is the double matrix (null: mixed-lean,
+  /// assembled here tile by tile), t0 when its assembly began (this rank's MPI_Wtime).
+  void factor(std::unique_ptr<DistMatrix> assembled, double t0);
   void factor_double(DistMatrix a) const;
   void fall_back(std::string why) const;
 

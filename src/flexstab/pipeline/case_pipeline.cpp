@@ -344,7 +344,7 @@ ColumnSurface column_surface(const MachStage& stage, const FlexibleStructure* fl
     out.incidence -= stage.coupling.incidence(ps) * *deflection;
     out.corner_displacement = stage.coupling.corner_displacement(ps, *deflection, length_unit);
   }
-  if (flex && dynamic_pressure > 0 && stage.coupling.translation.cols() > 0 && col.dcp.size() == ps.size())
+  if (flex && dynamic_pressure > 0 && stage.coupling.translation.cols() > 0 && static_cast<std::size_t>(col.dcp.size()) == ps.size())
     out.structural_load = dynamic_pressure * (stage.coupling.load(ps, length_unit) * col.dcp);
   return out;
 }
