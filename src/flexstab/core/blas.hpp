@@ -1,7 +1,7 @@
-// Dense local products through the BLAS the project links (OpenBLAS: AVX2/AVX-512 kernels
-// picked at run time), for the products inside assembly-like loops: Eigen's own product is
-// compiled for the portable baseline (SSE2) and measured ~4 x slower there (perf of the
-// transport's force-point velocities, 2026-12-25).
+// The local product of a kernel tile with columns, inside assembly-like loops that alternate
+// it with the OpenMP kernels. Not through OpenBLAS: its pthread pool spins after each call
+// and takes the cores from the next kernel tile (measured 2026-12-25, 2 threads: the
+// transport's force-point velocities 3.8 s with Eigen's product, 11.5 s with dgemm_ per tile).
 #pragma once
 #include <Eigen/Dense>
 
