@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace flexstab::aero {
 
@@ -12,11 +13,12 @@ ForceMaps build_force_maps(const geometry::PanelSet& ps, const Reference& ref) {
   f.force = Eigen::MatrixXd::Zero(3, n);
   f.moment = Eigen::MatrixXd::Zero(3, n);
   f.nearfield = Eigen::MatrixXd::Zero(3, n);
-  f.circulation = Eigen::MatrixXd::Zero(ns, n);
+  std::vector<Eigen::Triplet<double>> circulation;
+  circulation.reserve(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& strip = ps.strips[ps.strip[i]];
     // Circulation of a strip: Gamma = integral of dmu/dx = (V dCp / 2) * chord (panel sum).
-    f.circulation(ps.strip[i], i) = 0.25 * (ps.ca[i] + ps.cb[i]);
+    circulation.emplace_back(ps.strip[i], i, 0.25 * (ps.ca[i] + ps.cb[i]));
     if (ps.surfaces[strip.surface].noload) continue;
     const double a = ps.area[i] / ref.sref;
     const Eigen::Vector3d nv = ps.normal(i);
@@ -24,6 +26,8 @@ ForceMaps build_force_maps(const geometry::PanelSet& ps, const Reference& ref) {
     f.moment.col(i) = a * (ps.centroid(i) - ref.point).cross(nv);
     f.nearfield.col(i) = a * ps.effective_normal(i);
   }
+  f.circulation.resize(ns, n);
+  f.circulation.setFromTriplets(circulation.begin(), circulation.end());
   // Trefftz plane: strip s sheds -Gamma_s at edge a and +Gamma_s at edge b (vortices along
   // +x); the normalwash at strip midpoints gives CDi = -(1/S) sum_t Gamma_t (v_t . n_t) w_t.
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(ns, ns);

@@ -8,6 +8,7 @@
 // All maps are linear (or quadratic, for the Trefftz drag) in dCp and are precomputed once.
 #pragma once
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include "flexstab/aero/boundary_conditions.hpp"
 #include "flexstab/geometry/panel_set.hpp"
@@ -18,7 +19,9 @@ struct ForceMaps {
   Eigen::MatrixXd force;     ///< 3 x n: C_F (geometry axes, on Sref) = force * dCp
   Eigen::MatrixXd moment;    ///< 3 x n: C_M (geometry axes, about Pref, on Sref, dimension L)
   Eigen::MatrixXd nearfield; ///< 3 x n: CD_near = w . (nearfield * dCp)
-  Eigen::MatrixXd circulation; ///< strips x n: Gamma_s / V = circulation * dCp
+  /// strips x n: Gamma_s / V = circulation * dCp; one entry per panel (its strip's), sparse:
+  /// dense it was strips x n doubles, 38 MB at 12000 panels.
+  Eigen::SparseMatrix<double> circulation;
   Eigen::MatrixXd trefftz;   ///< strips x strips, symmetric: CDi = G^T trefftz G
 };
 

@@ -111,6 +111,9 @@ class CoplanarLines {
       else out.back().second += term;
     }
     std::sort(out.begin(), out.end());
+    // Kept for the life of the elements, one list per panel and segment: no growth slack
+    // (up to half of the lists' memory otherwise; 166 MB at N = 12000, bench/README.md).
+    out.shrink_to_fit();
     return out;
   }
   /// The coplanar strips near each strip, for coefficients().
