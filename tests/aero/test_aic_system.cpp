@@ -18,6 +18,7 @@
 #include "flexstab/config/avl_reader.hpp"
 #include "flexstab/config/flight_input.hpp"
 #include "kernels/panel_influence.hpp"
+#include "tests/support/dense_aic.hpp"
 #include "tests/support/solve.hpp"
 #include "tests/support/wings.hpp"
 
@@ -33,20 +34,7 @@ config::AvlGeometry avl(const std::string& text) {
 }
 
 // Kernel normalwash n_i . v_j(P_i) / V of the whole aircraft, one entry at a time.
-Eigen::MatrixXd kernel_aic(const geometry::PanelSet& ps, double mach) {
-  const auto p = ps.kernel_panels();
-  const auto q = ps.control_points();
-  const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
-  Eigen::MatrixXd A(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double u = 0, v = 0, w = 0;
-      const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-      kernels::velocity_tile(p, q, mach, {a, a + 1, b, b + 1}, {&u, &v, &w, 1});
-      A(i, j) = ps.nx[a] * u + ps.ny[a] * v + ps.nz[a] * w;
-    }
-  return A;
-}
+Eigen::MatrixXd kernel_aic(const geometry::PanelSet& ps, double mach) { return support::dense_kernel_aic(ps, mach); }
 
 // A wing and, behind it, a NOWAKE tail: both duplicated, three chordwise panels on the tail.
 const std::string kWingTail =
@@ -318,10 +306,8 @@ TEST(AicSymmetry, JointAndSeparateAssemblySolveTheDenseSystem) {
   const auto g = avl(kWingTail + "SURFACE\nFin\n3 0.0 3 0.0\nSECTION\n3.1 0 0.3 0.7 0\nSECTION\n3.4 0 1.2 0.4 0\n");
   const double mach = 0.4;
   const auto ps = geometry::build_panels(g, {.cp_chord_fraction = config::default_cp_fraction(mach)});
-  Eigen::MatrixXd a = kernel_aic(ps, mach);
+  const Eigen::MatrixXd a = support::dense_kernel_aic(ps, mach, true);
   const aero::StripConditions cond(ps, mach);
-  for (Eigen::Index i = 0; i < a.rows(); ++i)
-    for (Eigen::Index j = 0; j < a.cols(); ++j) a(i, j) = cond.entry(static_cast<int>(i), static_cast<int>(j), a(i, j));
   Eigen::MatrixXd rhs = aero::unit_right_hand_sides(ps, config::reference_of(g)).columns;
   for (Eigen::Index i = 0; i < rhs.rows(); ++i)
     if (cond.circulation_row(static_cast<int>(i))) rhs.row(i).setZero();

@@ -13,6 +13,7 @@
 #include "flexstab/geometry/panel_set.hpp"
 #include "flexstab/parallel/communicator.hpp"
 #include "kernels/panel_influence.hpp"
+#include "tests/support/dense_aic.hpp"
 #include "tests/support/wings.hpp"
 
 using namespace flexstab;
@@ -44,22 +45,7 @@ config::AvlGeometry wing_tail_fin() {
 }
 
 /// The whole aircraft's assembled AIC at Mach `mach`, one entry at a time.
-Eigen::MatrixXd dense_aic(const geometry::PanelSet& ps, double mach) {
-  const aero::StripConditions cond(ps, mach);
-  const auto p = ps.kernel_panels();
-  const auto q = ps.control_points();
-  const Eigen::Index n = static_cast<Eigen::Index>(ps.size());
-  Eigen::MatrixXd a(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double u = 0, v = 0, w = 0;
-      const std::size_t r = static_cast<std::size_t>(i), c = static_cast<std::size_t>(j);
-      kernels::velocity_tile(p, q, mach, {r, r + 1, c, c + 1}, {&u, &v, &w, 1});
-      const double k = ps.nx[r] * u + ps.ny[r] * v + ps.nz[r] * w;
-      a(i, j) = cond.empty() ? k : cond.entry(static_cast<int>(i), static_cast<int>(j), k);
-    }
-  return a;
-}
+Eigen::MatrixXd dense_aic(const geometry::PanelSet& ps, double mach) { return support::dense_kernel_aic(ps, mach, true); }
 
 }  // namespace
 
