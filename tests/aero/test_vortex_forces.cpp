@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flexstab/aero/force_point_velocity.hpp"
 #include "flexstab/aero/induced_velocity.hpp"
 #include "flexstab/aero/vortex_forces.hpp"
 #include "flexstab/analysis/rigid_aerodynamics.hpp"
@@ -322,4 +323,77 @@ TEST(VortexForces, NearFieldDragFarFromTrefftzWarns) {
   const auto rect = support::rectangular_wing(10.0, 4, 10, 1.0, 0.0);
   const auto pr = geometry::build_panels(rect);
   EXPECT_TRUE(analysis::RigidAerodynamics(pr, config::reference_of(rect), 0.3).analyse(at(4.0)).warnings.empty());
+}
+
+// force_point_velocity (aero/force_point_velocity.hpp) evaluates a side-edge segment's far
+// panels once, at its points' midpoint: the mean it gives must equal the mean of the two
+// points' full evaluation to (delta / r)^2 ~ 1e-10 (tolerance 1e-9 of the largest mean
+// velocity, every component, every segment; measured <= 4e-12, and 5e-9 when only the two
+// strips a line bounds count as near, kNearOverOffset = 10), and the centroids' velocities unchanged; on the
+// wing-tail-fin (dihedral breaks, a fin root on the tail root: sides not opposite), an
+// elliptic wing (tiny tip segments) and a delta wing, with and without the mirrored
+// evaluation, at 1 and 2 ranks. Supersonic: the two points' full evaluation itself.
+TEST(ForcePointVelocity, SegmentMeansEqualTheTwoPointsFullEvaluation) {
+  const auto world = parallel::Communicator::world();
+  for (const auto& g : {wing_tail_fin(), support::elliptic_wing(10.0, 6, 20), support::delta_wing(2.0, 8, 12)}) {
+    const auto ps = geometry::build_panels(g);
+    for (double mach : {0.0, 0.6, 2.0}) {
+      const auto el = aero::vortex_elements(ps, mach);
+      Eigen::MatrixXd dcp(static_cast<Eigen::Index>(ps.size()), 2);
+      for (Eigen::Index j = 0; j < dcp.rows(); ++j) dcp(j, 0) = 1.0 + 0.3 * std::sin(0.1 * j), dcp(j, 1) = std::cos(0.37 * j);
+      const std::vector<int> none;
+      for (bool mirrored : {true, false}) {
+        const aero::FieldPoints pts{el.px, el.py, el.pz, mirrored ? el.mirror : none};
+        const Eigen::MatrixXd exact = aero::induced_velocity(ps, pts, mach, dcp, &world);
+        aero::VortexElements e2 = el;
+        if (!mirrored) e2.mirror.clear();
+        const Eigen::MatrixXd got = aero::force_point_velocity(ps, e2, mach, dcp, &world);
+        ASSERT_EQ(got.rows(), exact.rows());
+        const Eigen::Index n3 = 3 * static_cast<Eigen::Index>(ps.size());
+        EXPECT_LT((got.topRows(n3) - exact.topRows(n3)).cwiseAbs().maxCoeff(), 1e-12 * exact.topRows(n3).cwiseAbs().maxCoeff())
+            << g.title << " M " << mach;
+        double worst = 0.0, largest = 0.0;
+        for (const auto& s : el.segments) {
+          const Eigen::MatrixXd m = 0.5 * (exact.middleRows(3 * s.points[0], 3) + exact.middleRows(3 * s.points[1], 3));
+          largest = std::max(largest, m.cwiseAbs().maxCoeff());
+          for (int side = 0; side < 2; ++side)
+            worst = std::max(worst, (got.middleRows(3 * s.points[side], 3) - m).cwiseAbs().maxCoeff());
+        }
+        EXPECT_LT(worst, 1e-9 * largest) << g.title << " M " << mach << (mirrored ? " mirrored" : "");
+        EXPECT_GT(largest, 0.0);
+      }
+    }
+  }
+}
+
+// Panel visibility groups of induced_velocity: for any panel ranges (here ranges that cross
+// surfaces and planes, overlap, and leave some points ungrouped), the velocity seen through
+// the ranges alone plus the velocity seen through every panel but them is the whole
+// velocity, point by point (1e-12 of the largest), mirrored or not.
+TEST(InducedVelocity, OnlyAndAllButAGroupsRangesAddUpToEveryPanel) {
+  const auto world = parallel::Communicator::world();
+  const auto ps = geometry::build_panels(wing_tail_fin());
+  const auto el = aero::vortex_elements(ps, 0.5);
+  const int n = static_cast<int>(ps.size());
+  Eigen::MatrixXd dcp(n, 2);
+  for (int j = 0; j < n; ++j) dcp(j, 0) = 1.0 + 0.5 * std::sin(0.3 * j), dcp(j, 1) = std::cos(0.11 * j);
+  // Groups by the point's x (mirror images share it): -1, 0, 1, 2.
+  std::vector<int> group(el.point_count());
+  for (std::size_t p = 0; p < group.size(); ++p) group[p] = static_cast<int>(std::floor(el.px[p])) % 4 - 1;
+  const std::vector<std::vector<std::pair<int, int>>> ranges = {
+      {{0, n / 3}, {n / 4, n / 2}}, {{n / 2 - 7, n - 3}}, {{5, 6}, {n - 10, n}}};
+  const std::vector<int> none;
+  for (bool mirrored : {true, false}) {
+    const auto& mirror = mirrored ? el.mirror : none;
+    const aero::FieldPoints every{el.px, el.py, el.pz, mirror};
+    const aero::FieldPoints only{el.px, el.py, el.pz, mirror, &group, &ranges, true};
+    const aero::FieldPoints rest{el.px, el.py, el.pz, mirror, &group, &ranges, false};
+    const Eigen::MatrixXd all = aero::induced_velocity(ps, every, 0.5, dcp, &world);
+    const Eigen::MatrixXd sum = aero::induced_velocity(ps, only, 0.5, dcp, &world) + aero::induced_velocity(ps, rest, 0.5, dcp, &world);
+    // Ungrouped points (group -1) see every panel in both: twice the whole.
+    Eigen::MatrixXd expect = all;
+    for (std::size_t p = 0; p < group.size(); ++p)
+      if (group[p] < 0) expect.middleRows(3 * static_cast<Eigen::Index>(p), 3) *= 2.0;
+    EXPECT_LT((sum - expect).cwiseAbs().maxCoeff(), 1e-12 * all.cwiseAbs().maxCoeff()) << (mirrored ? "mirrored" : "whole");
+  }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <initializer_list>
 #include <numeric>
 #include <stdexcept>
 
@@ -110,15 +111,23 @@ Eigen::MatrixXd induced_velocity(const geometry::PanelSet& ps, const FieldPoints
   const Planes planes(ps);
   std::vector<int> pan_order, pt_order, pt_key(eval.size());
   const auto pan_ranges = ranges_of(planes.of_panel, pan_order);
+  // Points sorted by plane, then by visibility group, so that a block is one of each.
+  const bool grouped = pts.group && pts.group_ranges;
+  const int groups = grouped ? static_cast<int>(pts.group_ranges->size()) : 0;
+  const int none_key = static_cast<int>(planes.normal.size());
+  const auto group_of = [&](int p) { return grouped ? (*pts.group)[static_cast<std::size_t>(p)] : -1; };
   for (std::size_t e = 0; e < eval.size(); ++e) {
     const int p = eval[e], g = planes.of_point(pts.x[p], pts.y[p], pts.z[p]);
-    pt_key[e] = g < 0 ? static_cast<int>(planes.normal.size()) : g;
+    if (group_of(p) < -1 || group_of(p) >= groups) throw std::invalid_argument("induced_velocity: a point's group is out of range");
+    // Only an `only` group needs blocks of its own (its points see few panels); the panels a
+    // point does not see are masked out of the tiles instead (full-size blocks).
+    pt_key[e] = (g < 0 ? none_key : g) * (groups + 1) + (pts.only ? group_of(p) + 1 : 0);
   }
   const auto pt_ranges = ranges_of(pt_key, pt_order);
   const std::size_t ne = eval.size();
   std::vector<double> ex(ne), ey(ne), ez(ne), nx(ne, 0.0), ny(ne, 0.0), nz(ne, 0.0);
   for (std::size_t e = 0; e < ne; ++e) {
-    const int p = eval[pt_order[e]], g = pt_key[pt_order[e]];
+    const int p = eval[pt_order[e]], g = pt_key[pt_order[e]] / (groups + 1);
     ex[e] = pts.x[p], ey[e] = pts.y[p], ez[e] = pts.z[p];
     if (g < static_cast<int>(planes.normal.size())) nx[e] = planes.normal[g].x(), ny[e] = planes.normal[g].y(), nz[e] = planes.normal[g].z();
   }
@@ -137,11 +146,63 @@ Eigen::MatrixXd induced_velocity(const geometry::PanelSet& ps, const FieldPoints
 
   // Point blocks within one plane's points (or the rest), shared among the ranks.
   constexpr std::size_t kPointBlock = 128, kPanelBlock = 512;
-  struct PointBlock { std::size_t i0, i1; int plane; };
+  struct PointBlock { std::size_t i0, i1; int plane, group; };
   std::vector<PointBlock> blocks;
-  for (const auto& r : pt_ranges)
+  for (const auto& r : pt_ranges) {
+    const int plane = r.key / (groups + 1), group = r.key % (groups + 1) - 1;
     for (std::size_t i0 = r.begin; i0 < r.end; i0 += kPointBlock)
-      blocks.push_back({i0, std::min(r.end, i0 + kPointBlock), r.key < static_cast<int>(planes.normal.size()) ? r.key : -1});
+      blocks.push_back({i0, std::min(r.end, i0 + kPointBlock), plane < none_key ? plane : -1, group});
+  }
+  // Each group's panel ranges in plane order (the panels of a plane keep their order, so a
+  // range within one plane, a strip's, stays one run).
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> visible(static_cast<std::size_t>(groups));
+  if (grouped) {
+    std::vector<std::size_t> pos(static_cast<std::size_t>(n));
+    for (Eigen::Index j = 0; j < n; ++j) pos[static_cast<std::size_t>(pan_order[static_cast<std::size_t>(j)])] = static_cast<std::size_t>(j);
+    for (int g = 0; g < groups; ++g)
+      for (const auto& [b, e] : (*pts.group_ranges)[static_cast<std::size_t>(g)]) {
+        if (b < 0 || e > n || b >= e) throw std::invalid_argument("induced_velocity: a group's panel range is empty or out of range");
+        // In plane order a range is one run per plane it crosses.
+        auto& v = visible[static_cast<std::size_t>(g)];
+        for (int q = b; q < e; ++q) {
+          const std::size_t at = pos[static_cast<std::size_t>(q)];
+          if (q > b && v.back().second == at) ++v.back().second;
+          else v.push_back({at, at + 1});
+        }
+      }
+    for (auto& v : visible) {
+      std::sort(v.begin(), v.end());
+      std::vector<std::pair<std::size_t, std::size_t>> merged;
+      for (const auto& r : v)
+        if (!merged.empty() && merged.back().second >= r.first) merged.back().second = std::max(merged.back().second, r.second);
+        else merged.push_back(r);
+      v = std::move(merged);
+    }
+  }
+  // The panel ranges a block's points see within one plane range [b, e): an `only` group's,
+  // else all of it (masked below).
+  const auto seen = [&](int group, std::size_t b, std::size_t e) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    if (group < 0 || !pts.only) {
+      out.push_back({b, e});
+      return out;
+    }
+    for (const auto& [rb, re] : visible[static_cast<std::size_t>(group)])
+      if (std::max(rb, b) < std::min(re, e)) out.push_back({std::max(rb, b), std::min(re, e)});
+    return out;
+  };
+  // Zero the tile entries of panels [j0, j1) that points [i0, i1) do not see (not-`only` groups).
+  const auto mask = [&](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, std::initializer_list<double*> tiles) {
+    if (!grouped || pts.only) return;
+    const std::size_t m = i1 - i0;
+    for (std::size_t e = i0; e < i1; ++e) {
+      const int g = group_of(eval[pt_order[e]]);
+      if (g < 0) continue;
+      for (const auto& [rb, re] : visible[static_cast<std::size_t>(g)])
+        for (std::size_t j = std::max(rb, j0); j < std::min(re, j1); ++j)
+          for (double* t : tiles) t[(e - i0) + (j - j0) * m] = 0.0;
+    }
+  };
 
   // y: 3 ne x kk, rows 3e..3e+2 for the e-th point in plane order.
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(3 * static_cast<Eigen::Index>(ne), kk);
@@ -149,23 +210,26 @@ Eigen::MatrixXd induced_velocity(const geometry::PanelSet& ps, const FieldPoints
   std::vector<double> u(kPointBlock * kPanelBlock), v(u.size()), w(u.size());
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     if (static_cast<int>(b % static_cast<std::size_t>(size)) != rank) continue;
-    const auto [i0, i1, plane] = blocks[b];
+    const auto [i0, i1, plane, group] = blocks[b];
     const std::size_t m = i1 - i0;
     const Eigen::Index mm = static_cast<Eigen::Index>(m);
     // Per component, and the normalwash path's n w_n apart (one plane per point block).
     Eigen::MatrixXd acc[4];
     for (auto& a : acc) a = Eigen::MatrixXd::Zero(mm, kk);
     for (const auto& r : pan_ranges)
-      for (std::size_t j0 = r.begin; j0 < r.end; j0 += kPanelBlock) {
-        const std::size_t j1 = std::min(r.end, j0 + kPanelBlock), nj = j1 - j0;
+      for (const auto& [sb, se] : seen(group, r.begin, r.end))
+      for (std::size_t j0 = sb; j0 < se; j0 += kPanelBlock) {
+        const std::size_t j1 = std::min(se, j0 + kPanelBlock), nj = j1 - j0;
         const auto blk = dp.middleRows(static_cast<Eigen::Index>(j0), static_cast<Eigen::Index>(nj));
         const Eigen::Index jj = static_cast<Eigen::Index>(nj);
         if (plane >= 0 && plane == r.key) {
           kernels::normalwash_tile(panels, kp, kn, mach, {i0, i1, j0, j1}, w.data(), m);
+          mask(i0, i1, j0, j1, {w.data()});
           core::gemm_accumulate(w.data(), mm, jj, mm, blk, acc[3]);
           continue;
         }
         kernels::velocity_tile(panels, kp, mach, {i0, i1, j0, j1}, {u.data(), v.data(), w.data(), m});
+        mask(i0, i1, j0, j1, {u.data(), v.data(), w.data()});
         core::gemm_accumulate(u.data(), mm, jj, mm, blk, acc[0]);
         core::gemm_accumulate(v.data(), mm, jj, mm, blk, acc[1]);
         core::gemm_accumulate(w.data(), mm, jj, mm, blk, acc[2]);

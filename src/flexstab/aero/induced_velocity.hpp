@@ -24,6 +24,14 @@ struct FieldPoints {
   /// Mirror partner of each point in y = 0 (itself on the plane), or empty (no symmetry
   /// used). When given, the panel set must be symmetric.
   const std::vector<int>& mirror;
+  /// Optional panel visibility (null: every point sees every panel). group[p] is point p's
+  /// group (-1: every panel); group_ranges[g] the group's panel index ranges [begin, end)
+  /// (any, overlapping or not); `only`: the group's points see those panels
+  /// alone, else every panel but those. With mirrored points a point and its image must be in
+  /// groups of mirrored panel ranges (the image's velocity comes from the point's evaluation).
+  const std::vector<int>* group = nullptr;
+  const std::vector<std::vector<std::pair<int, int>>>* group_ranges = nullptr;
+  bool only = false;
 };
 
 /// Perturbation velocity / V at the points for each column of `dcp` (n panels x k):

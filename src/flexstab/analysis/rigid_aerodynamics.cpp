@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "flexstab/aero/induced_velocity.hpp"
+#include "flexstab/aero/force_point_velocity.hpp"
 #include "flexstab/aero/mach_derivative.hpp"
 #include "flexstab/aero/rate_influence.hpp"
 #include <fmt/format.h>
@@ -129,8 +129,7 @@ std::shared_ptr<const CoefficientModel> RigidAerodynamics::speed_model(int side,
   v.offset = offset;
   if (aero::is_vortex(v.forces)) {
     v.elements = speed_elements_[side > 0 ? 0 : 1];
-    const aero::FieldPoints pts{v.elements->px, v.elements->py, v.elements->pz, v.elements->mirror};
-    v.velocity = aero::induced_velocity(panels(), pts, m, v.dcp, &aic_.communicator());
+    v.velocity = aero::force_point_velocity(panels(), *v.elements, m, v.dcp, &aic_.communicator());
   }
   return std::make_shared<const CoefficientModel>(panels(), reference(), m, cdp(), std::move(v));
 }
@@ -148,8 +147,7 @@ void CoefficientModel::set_speed_models(std::shared_ptr<const CoefficientModel> 
 
 Eigen::MatrixXd RigidAerodynamics::induced_velocity(const Eigen::MatrixXd& dcp) const {
   if (!elements_) throw std::logic_error("induced_velocity: the model has linear forces (no force points)");
-  const aero::FieldPoints pts{elements_->px, elements_->py, elements_->pz, elements_->mirror};
-  return aero::induced_velocity(panels(), pts, mach(), dcp, &aic_.communicator());
+  return aero::force_point_velocity(panels(), *elements_, mach(), dcp, &aic_.communicator());
 }
 
 Eigen::VectorXd moved_combination(const Eigen::VectorXd& c, const Eigen::Vector3d& d) {
