@@ -7,7 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "flexstab/core/blas.hpp"
+#include "flexstab/core/tile_products.hpp"
 #include "flexstab/core/error.hpp"
 #include "kernels/panel_influence.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "flexstab/aero/aic_layout.hpp"
 #include "flexstab/aero/aic_system.hpp"
-#include "flexstab/core/blas.hpp"
+#include "flexstab/core/tile_products.hpp"
 #include "kernels/panel_influence.hpp"
 
 namespace flexstab::aero {

@@ -1,4 +1,4 @@
-#include "flexstab/core/blas.hpp"
+#include "flexstab/core/tile_products.hpp"
 
 #include <stdexcept>
 
