@@ -7,15 +7,10 @@
 namespace flexstab::core {
 
 void gemm_accumulate(const double* a, Eigen::Index m, Eigen::Index w, Eigen::Index lda,
-                     const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c, double alpha) {
+                     const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c) {
   if (b.rows() != w || c.rows() != m || c.cols() != b.cols() || lda < m)
     throw std::invalid_argument("gemm_accumulate: shapes do not match");
   if (m == 0 || w == 0 || b.cols() == 0) return;
-  if (alpha != 1.0) {
-    const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> am(a, m, w, Eigen::OuterStride<>(lda));
-    c.noalias() += alpha * am * b;
-    return;
-  }
   kernels::tile_product_accumulate(static_cast<std::size_t>(m), static_cast<std::size_t>(w),
                                    static_cast<std::size_t>(b.cols()), a, static_cast<std::size_t>(lda), b.data(),
                                    static_cast<std::size_t>(b.outerStride()), c.data(),

@@ -9,9 +9,9 @@
 
 namespace flexstab::core {
 
-/// c += alpha a b, a column-major m x w with leading dimension lda (a raw tile, as the
-/// kernels write them); b (w x k) and c (m x k) any column-major blocks.
+/// c += a b, a column-major m x w with leading dimension lda (a raw tile, as the kernels
+/// write them); b (w x k) and c (m x k) any column-major blocks.
 void gemm_accumulate(const double* a, Eigen::Index m, Eigen::Index w, Eigen::Index lda,
-                     const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c, double alpha = 1.0);
+                     const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c);
 
 }  // namespace flexstab::core
