@@ -264,3 +264,28 @@ TEST(ExternalModel, RefusesNonSymmetricWrongSizeNanAndNegativeMass) {
   m.clamped_node_id = 102;
   EXPECT_THROW(m.validate(), InputError);
 }
+
+// A DOF list naming a node id beyond int's range (1e30; a careless export) is refused at its
+// line, not converted (that conversion is undefined behaviour: the sanitizers would stop).
+TEST(ExternalModel, RefusesADofNodeIdBeyondTheIntegerRange) {
+  // Arrange
+  const AssembledModel a = internal_model();
+  write_csv(tmp("n3.csv"), node_table(a));
+  write_csv(tmp("K3.csv"), a.K);
+  write_csv(tmp("M3.csv"), a.M);
+  Eigen::MatrixXd dofs(a.dof_count(), 2);
+  for (int r = 0; r < a.dof_count(); ++r) dofs.row(r) << double(101 + r / 6), double(r % 6 + 1);
+  dofs(4, 0) = 1e30;
+  write_csv(tmp("d3.csv"), dofs);
+  ExternalCsvFiles files;
+  files.nodes = tmp("n3.csv"), files.stiffness = tmp("K3.csv"), files.mass = tmp("M3.csv"), files.dofs = tmp("d3.csv");
+  // Act, Assert
+  try {
+    load_external_csv(files);
+    FAIL() << "expected InputError (node id 1e30)";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), tmp("d3.csv"));
+    EXPECT_EQ(e.line(), 5) << e.what();
+    EXPECT_EQ(e.field(), "dof node id") << e.what();
+  }
+}

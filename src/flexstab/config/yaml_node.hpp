@@ -70,7 +70,9 @@ struct Node {
   double number_or(const std::string& key, double def) const { return has(key) ? (*this)[key].number() : def; }
   int integer() const {
     const double v = number();
-    if (v != std::floor(v)) fail("an integer", found());
+    // The range first: converting a double beyond int's range is undefined behaviour (the
+    // fuzzer's nchord: 1e30). 1e9 is the AVL reader's bound too (avl_reader.cpp, as_int).
+    if (v != std::floor(v) || !(std::abs(v) < 1e9)) fail("an integer (|n| < 1e9)", found());
     return static_cast<int>(v);
   }
   std::string text() const {

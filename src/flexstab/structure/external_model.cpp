@@ -71,8 +71,10 @@ void set_dofs(ExternalModel& m, const std::vector<std::pair<double, double>>& pa
   for (std::size_t k = 0; k < m.node_ids.size(); ++k) index[m.node_ids[k]] = static_cast<int>(k);
   for (std::size_t r = 0; r < pairs.size(); ++r) {
     const auto [id, c] = pairs[r];
-    const auto it = index.find(static_cast<int>(id));
-    if (id != std::round(id) || it == index.end())
+    // Range before the conversion (a double beyond int's range is undefined behaviour).
+    const bool whole = id == std::round(id) && std::abs(id) <= 2e9;
+    const auto it = whole ? index.find(static_cast<int>(id)) : index.end();
+    if (it == index.end())
       throw InputError(file, static_cast<int>(r + 1), "dof node id", "a node id of the node table", num(id));
     if (c != std::round(c) || c < 1 || c > 6)
       throw InputError(file, static_cast<int>(r + 1), "dof component", "1..6 (T1 T2 T3 R1 R2 R3)", num(c));
@@ -436,6 +438,8 @@ ExternalModel load_external_hdf5(const std::string& path) {
     m.flexibility = need("/flexibility");
     const auto c = column(need("/clamped_node_id"), path, "/clamped_node_id");
     if (c.size() != 1) throw InputError(path, 0, "/clamped_node_id", "one node id", std::to_string(c.size()) + " values");
+    if (c[0] != std::round(c[0]) || !(std::abs(c[0]) <= 2e9))
+      throw InputError(path, 0, "/clamped_node_id", "an integer node id", num(c[0]));
     m.clamped_node_id = static_cast<int>(c[0]);
   }
   m.mass = need("/mass");
