@@ -53,13 +53,16 @@ Mat3 cross_matrix(const Vec3& r) {
   return S;
 }
 
+// A node id read as a double (CSV, OP4, HDF5 tables) is a whole number within int's range;
+// checked before any conversion, which beyond the range is undefined behaviour.
+bool is_node_id(double id) { return id == std::round(id) && std::abs(id) <= 2e9; }
+
 // Nodes from an n x 4 table [id x y z].
 void set_nodes(ExternalModel& m, const Eigen::MatrixXd& t, const std::string& file) {
   if (t.cols() != 4) throw InputError(file, 0, "nodes", "4 columns: id, x, y, z", std::to_string(t.cols()) + " columns");
   for (Eigen::Index r = 0; r < t.rows(); ++r) {
     const double id = t(r, 0);
-    if (id != std::round(id) || std::abs(id) > 2e9)
-      throw InputError(file, static_cast<int>(r + 1), "node id", "an integer", num(id));
+    if (!is_node_id(id)) throw InputError(file, static_cast<int>(r + 1), "node id", "an integer", num(id));
     m.node_ids.push_back(static_cast<int>(id));
     m.positions.emplace_back(t(r, 1), t(r, 2), t(r, 3));
   }
@@ -71,9 +74,7 @@ void set_dofs(ExternalModel& m, const std::vector<std::pair<double, double>>& pa
   for (std::size_t k = 0; k < m.node_ids.size(); ++k) index[m.node_ids[k]] = static_cast<int>(k);
   for (std::size_t r = 0; r < pairs.size(); ++r) {
     const auto [id, c] = pairs[r];
-    // Range before the conversion (a double beyond int's range is undefined behaviour).
-    const bool whole = id == std::round(id) && std::abs(id) <= 2e9;
-    const auto it = whole ? index.find(static_cast<int>(id)) : index.end();
+    const auto it = is_node_id(id) ? index.find(static_cast<int>(id)) : index.end();
     if (it == index.end())
       throw InputError(file, static_cast<int>(r + 1), "dof node id", "a node id of the node table", num(id));
     if (c != std::round(c) || c < 1 || c > 6)
@@ -438,7 +439,7 @@ ExternalModel load_external_hdf5(const std::string& path) {
     m.flexibility = need("/flexibility");
     const auto c = column(need("/clamped_node_id"), path, "/clamped_node_id");
     if (c.size() != 1) throw InputError(path, 0, "/clamped_node_id", "one node id", std::to_string(c.size()) + " values");
-    if (c[0] != std::round(c[0]) || !(std::abs(c[0]) <= 2e9))
+    if (!is_node_id(c[0]))
       throw InputError(path, 0, "/clamped_node_id", "an integer node id", num(c[0]));
     m.clamped_node_id = static_cast<int>(c[0]);
   }
